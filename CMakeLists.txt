@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(agarre VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Behavior-based robot control framework for visual grasp execution")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(AGARRE_BUILD_TESTS "Build the test suite" ON)
+option(AGARRE_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(AGARRE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(AGARRE_WERROR "Treat warnings in agarre code as errors" OFF)
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AgarreWarnings)
+
+# Every plugin lands in one folder of the build tree so that the build tree is a
+# working search path (`agarre run` from the build tree finds in-tree plugins).
+set(AGARRE_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib/agarre/plugins)
+set(AGARRE_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/agarre/plugins)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Threads REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core)
+
+include(AgarrePlugin)
+
+add_subdirectory(framework)
+add_subdirectory(plugins)
+
+if(AGARRE_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  include(AgarreContract)
+  add_subdirectory(tests)
+endif()
+if(AGARRE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY behaviors/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/behaviors)
+install(DIRECTORY tasks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/tasks)
+include(AgarreInstall)

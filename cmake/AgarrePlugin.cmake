@@ -1,0 +1,35 @@
+# agarre_add_plugin(NAME SOURCES src... [LINK libs...] [NO_INSTALL])
+# Builds a plugin library NAME.so that the agarre host loads at run time. Works in tree
+# and, through find_package(agarre), out of tree.
+function(agarre_add_plugin NAME)
+  cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LINK" ${ARGN})
+  if(NOT ARG_SOURCES)
+    message(FATAL_ERROR "agarre_add_plugin(${NAME}): no SOURCES given")
+  endif()
+  add_library(${NAME} MODULE ${ARG_SOURCES})
+  target_link_libraries(${NAME} PRIVATE agarre::framework ${ARG_LINK})
+  set_target_properties(${NAME} PROPERTIES
+    PREFIX ""
+    CXX_VISIBILITY_PRESET hidden
+    VISIBILITY_INLINES_HIDDEN ON)
+  if(ARG_OUTPUT_DIRECTORY)
+    set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ARG_OUTPUT_DIRECTORY})
+  elseif(DEFINED AGARRE_BUILD_PLUGIN_DIR)
+    set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${AGARRE_BUILD_PLUGIN_DIR})
+  endif()
+  # Without this g++ marks some symbols STB_GNU_UNIQUE and dlclose() never unmaps the
+  # library, so a rebuilt plugin could not be reloaded (PLATFORM_NOTES, Boost.DLL).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${NAME} PRIVATE -fno-gnu-unique)
+  endif()
+  if(COMMAND agarre_set_warnings)
+    agarre_set_warnings(${NAME})
+  endif()
+  if(NOT ARG_NO_INSTALL)
+    if(DEFINED AGARRE_INSTALL_PLUGIN_DIR)
+      install(TARGETS ${NAME} LIBRARY DESTINATION ${AGARRE_INSTALL_PLUGIN_DIR})
+    else()
+      install(TARGETS ${NAME} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/agarre/plugins)
+    endif()
+  endif()
+endfunction()

@@ -1,0 +1,215 @@
+#include "commands.hpp"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "agarre/host/executor.hpp"
+#include "agarre/host/reference.hpp"
+#include "agarre/host/xml_loader.hpp"
+
+namespace agarre::cli {
+namespace {
+
+std::atomic<Executor*> g_running{nullptr};
+
+extern "C" void on_interrupt(int) {
+  // Only an atomic flag is touched here; the executor stops after the current cycle.
+  if (Executor* e = g_running.load()) e->request_stop("interrupted");
+}
+
+void setup_logging(const CommonOptions& c) {
+  auto logger = spdlog::stderr_color_mt("agarre");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("[%H:%M:%S.%e] [%^%l%$] %v");
+  spdlog::set_level(spdlog::level::from_str(c.log_level));
+}
+
+// Search path: --plugin-path, AGARRE_PLUGIN_PATH, then the folder beside this executable
+// (works in the build tree and in an install prefix alike).
+void add_paths(PluginHost& host, const CommonOptions& c) {
+  for (const auto& p : c.plugin_paths) host.add_search_path(p);
+  host.add_environment_and_default_paths();
+  const auto bin = boost::dll::program_location().parent_path();
+  host.add_search_path(std::filesystem::path(bin.string()) / AGARRE_PLUGIN_DIR_FROM_BIN);
+  host.add_search_path(std::filesystem::path(bin.string()) / "../lib/agarre/plugins");
+}
+
+void print(const Diagnostics& d) {
+  for (const auto& x : d.all()) std::cerr << x.str() << "\n";
+}
+
+bool parse_sets(const std::vector<std::string>& sets, std::vector<ParamOverride>& out) {
+  for (const auto& s : sets) {
+    auto r = parse_override(s);
+    if (auto* err = std::get_if<std::string>(&r)) {
+      std::cerr << "--set: " << *err << "\n";
+      return false;
+    }
+    out.push_back(std::get<ParamOverride>(r));
+  }
+  return true;
+}
+
+int write_out(const std::string& file, const std::string& text) {
+  if (file.empty()) {
+    std::cout << text;
+    return exit_ok;
+  }
+  std::ofstream o(file);
+  if (!o || !(o << text)) {
+    std::cerr << "cannot write '" << file << "'\n";
+    return exit_run_failed;
+  }
+  return exit_ok;
+}
+
+}  // namespace
+
+int validate_command(const CommonOptions& common, const std::string& task_file, const std::vector<std::string>& sets) {
+  setup_logging(common);
+  std::vector<ParamOverride> overrides;
+  if (!parse_sets(sets, overrides)) return exit_usage;
+  PluginHost host;
+  add_paths(host, common);
+  Diagnostics diags;
+  auto task = Task::from_file(task_file, host, overrides, diags);
+  print(diags);
+  if (!task) {
+    std::cerr << task_file << ": " << diags.error_count() << " error(s); the task was not run\n";
+    return exit_invalid_task;
+  }
+  std::cout << task_file << ": valid (" << task->nodes().size() << " components, " << task->edges().size()
+            << " connections, " << task->levels().size() << " levels)\n";
+  return exit_ok;
+}
+
+int run_command(const CommonOptions& common, const RunOptions& opts) {
+  setup_logging(common);
+  std::vector<ParamOverride> overrides;
+  if (!parse_sets(opts.sets, overrides)) return exit_usage;
+  PluginHost host;
+  add_paths(host, common);
+  Diagnostics diags;
+  auto task = Task::from_file(opts.task_file, host, overrides, diags);
+  print(diags);
+  if (!task) {
+    std::cerr << opts.task_file << ": " << diags.error_count() << " error(s); the task was not run\n";
+    return exit_invalid_task;
+  }
+  auto& s = task->settings();
+  if (opts.cycles >= 0) s.cycles = static_cast<std::uint64_t>(opts.cycles);
+  if (opts.clock == "free") s.clock = ClockMode::free;
+  if (opts.clock == "wall") s.clock = ClockMode::wall;
+  spdlog::info("task '{}': {} components, {} connections, period {} s, {} thread(s)", s.name, task->nodes().size(),
+               task->edges().size(), s.period_s, s.threads);
+
+  Executor exec(*task);
+  std::map<std::string, std::uint64_t> failure_logged;
+  exec.on_signal([&](const Signal& sig) {
+    if (sig.name == signal::failed) {
+      // First failure of a component in full, then one line every 100 repetitions.
+      const auto n = ++failure_logged[sig.component];
+      if (n == 1 || n % 100 == 0)
+        spdlog::error("[{}] cycle {}: step failed ({} time(s)): {}", sig.component, sig.cycle, n, sig.detail);
+    } else {
+      spdlog::info("[{}] cycle {}: signal '{}'{}", sig.component, sig.cycle, sig.name, sig.detail.empty() ? "" : ": " + sig.detail);
+    }
+  });
+  g_running.store(&exec);
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+  auto last = std::chrono::steady_clock::now();
+  const auto t0 = last;
+  const RunResult r = exec.run([&](const CycleReport& rep) {
+    if (opts.quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last < std::chrono::seconds(1)) return;
+    last = now;
+    std::string total = s.cycles ? " / " + std::to_string(*s.cycles) : "";
+    spdlog::info("cycle {}{}  task time {:.2f} s  step {:.3f} ms", rep.cycle + 1, total, rep.time_s, rep.compute_s * 1e3);
+  });
+  g_running.store(nullptr);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  spdlog::info("stopped after {} cycles ({}), task time {:.2f} s, wall {:.2f} s, median cycle {:.3f} ms, max {:.3f} ms, {} overrun(s), {} failure(s)",
+               r.cycles, r.stop_reason, r.time_s, wall, r.median_compute_s * 1e3, r.max_compute_s * 1e3, r.overruns,
+               r.failures.size());
+  if (!opts.report_file.empty()) {
+    nlohmann::json j{{"task", s.name},          {"file", opts.task_file},         {"cycles", r.cycles},
+                     {"task_time_s", r.time_s}, {"wall_time_s", wall},            {"stop_reason", r.stop_reason},
+                     {"overruns", r.overruns},  {"median_cycle_s", r.median_compute_s}, {"max_cycle_s", r.max_compute_s}};
+    for (const auto& f : r.failures) j["failures"].push_back({{"component", f.component}, {"cycle", f.cycle}, {"what", f.what}});
+    for (const auto& sig : r.signals)
+      j["signals"].push_back({{"component", sig.component}, {"name", sig.name}, {"detail", sig.detail}, {"cycle", sig.cycle}, {"time_s", sig.time_s}});
+    if (write_out(opts.report_file, j.dump(2) + "\n") != exit_ok) return exit_run_failed;
+  }
+  return r.ok() ? exit_ok : exit_run_failed;
+}
+
+int plugins_command(const CommonOptions& common, bool verbose) {
+  setup_logging(common);
+  PluginHost host;
+  add_paths(host, common);
+  Diagnostics diags;
+  host.discover(diags);
+  std::size_t width = 0;
+  for (const auto* t : host.types()) width = std::max(width, t->type_name.size());
+  for (const auto* t : host.types())
+    std::cout << t->type_name << std::string(width + 2 - t->type_name.size(), ' ') << to_string(t->manifest.kind())
+              << std::string(10 - to_string(t->manifest.kind()).size(), ' ') << t->summary << "\n";
+  if (verbose) {
+    std::cout << "\nsearch path:\n";
+    for (const auto& p : host.search_paths()) std::cout << "  " << p.string() << "\n";
+    std::cout << "libraries:\n";
+    for (const auto& l : host.libraries())
+      std::cout << "  " << l.path.string() << (l.loaded ? "  ok (" + l.package + " " + l.library_version + ")" : "  NOT LOADED: " + l.error)
+                << "\n";
+  } else if (!host.failed_libraries().empty()) {
+    std::cerr << host.failed_libraries().size() << " librar(y/ies) failed to load; run 'agarre plugins -v' to see why\n";
+  }
+  return exit_ok;
+}
+
+int describe_command(const CommonOptions& common, const std::string& what, bool markdown, const std::string& out_file) {
+  setup_logging(common);
+  PluginHost host;
+  add_paths(host, common);
+  Diagnostics diags;
+  host.discover(diags);
+  if (markdown && what.empty()) return write_out(out_file, reference_markdown(host));
+  if (what.size() > 4 && what.substr(what.size() - 4) == ".xml") {
+    Diagnostics d;
+    auto def = load_composite_file(what, d);
+    print(d);
+    if (!def) return exit_not_found;
+    return write_out(out_file, describe_composite_text(*def));
+  }
+  const ComponentType* t = host.find(what);
+  if (!t) {
+    const auto hint = did_you_mean(what, host.type_names());
+    std::cerr << "unknown component type '" << what << "'" << (hint.empty() ? "" : " (" + hint + ")")
+              << "; 'agarre plugins' lists the known types\n";
+    return exit_not_found;
+  }
+  return write_out(out_file, markdown ? describe_markdown(*t) : describe_text(*t));
+}
+
+int schema_command(const CommonOptions& common, const std::string& out_file) {
+  setup_logging(common);
+  PluginHost host;
+  add_paths(host, common);
+  Diagnostics diags;
+  host.discover(diags);
+  return write_out(out_file, task_schema_xsd(host));
+}
+
+}  // namespace agarre::cli

@@ -1,0 +1,37 @@
+// The `agarre` subcommands; each returns the process exit code (docs/cli.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace agarre::cli {
+
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_run_failed = 1,     // the task ran, but a component failed or would not start
+  exit_usage = 2,          // bad command line
+  exit_invalid_task = 3,   // the task or composite files have errors (nothing ran)
+  exit_not_found = 4,      // describe: no such component type or file
+};
+
+struct CommonOptions {
+  std::vector<std::string> plugin_paths;
+  std::string log_level = "info";
+};
+
+struct RunOptions {
+  std::string task_file;
+  std::vector<std::string> sets;
+  long long cycles = -1;  // overrides the task's <run cycles>
+  std::string clock;      // overrides the task's clock mode
+  std::string report_file;
+  bool quiet = false;
+};
+
+int run_command(const CommonOptions& common, const RunOptions& opts);
+int validate_command(const CommonOptions& common, const std::string& task_file, const std::vector<std::string>& sets);
+int plugins_command(const CommonOptions& common, bool verbose);
+int describe_command(const CommonOptions& common, const std::string& what, bool markdown, const std::string& out_file);
+int schema_command(const CommonOptions& common, const std::string& out_file);
+
+}  // namespace agarre::cli

@@ -1,0 +1,65 @@
+// agarre: run, validate and inspect tasks and plugins.
+#include <CLI/CLI.hpp>
+
+#include "agarre/config.hpp"
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace agarre::cli;
+  CLI::App app{"agarre: behavior-based robot control tasks for visual grasp execution"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(AGARRE_VERSION_STRING));
+  CommonOptions common;
+  app.add_option("--plugin-path", common.plugin_paths, "Extra plugin folder (repeatable); also AGARRE_PLUGIN_PATH");
+  app.add_option("--log-level", common.log_level, "trace, debug, info, warn, error")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Load, check and run a task");
+  run_cmd->add_option("task", run.task_file, "Task XML file")->required();
+  run_cmd->add_option("--set", run.sets, "Override a parameter: component.param=value (repeatable)");
+  run_cmd->add_option("--cycles", run.cycles, "Run this many cycles (overrides <run cycles>)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--clock", run.clock, "Override the clock mode")->check(CLI::IsMember({"wall", "free"}));
+  run_cmd->add_option("--report", run.report_file, "Write a JSON run report here");
+  run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
+
+  std::string validate_file;
+  std::vector<std::string> validate_sets;
+  auto* validate_cmd = app.add_subcommand("validate", "Check a task (and its composites) without running it");
+  validate_cmd->add_option("task", validate_file, "Task XML file")->required();
+  validate_cmd->add_option("--set", validate_sets, "Override a parameter: component.param=value (repeatable)");
+
+  bool verbose = false;
+  auto* plugins_cmd = app.add_subcommand("plugins", "List the component types on the plugin search path");
+  plugins_cmd->add_flag("-v,--verbose", verbose, "Also list libraries that failed to load, and why");
+
+  std::string what, out_file;
+  bool markdown = false;
+  auto* describe_cmd = app.add_subcommand("describe", "Print a component type's (or composite file's) interfaces");
+  describe_cmd->add_option("type", what, "Component type name, or a composite/behavior XML file");
+  describe_cmd->add_flag("--markdown", markdown, "Print the Markdown reference of every component type");
+  describe_cmd->add_option("-o,--output", out_file, "Write to this file instead of standard output");
+
+  std::string schema_out;
+  auto* schema_cmd = app.add_subcommand("schema", "Write an XSD of task files for editor completion");
+  schema_cmd->add_option("-o,--output", schema_out, "Write to this file instead of standard output");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? exit_ok : exit_usage;
+  }
+  if (*run_cmd) return run_command(common, run);
+  if (*validate_cmd) return validate_command(common, validate_file, validate_sets);
+  if (*plugins_cmd) return plugins_command(common, verbose);
+  if (*describe_cmd) {
+    if (what.empty() && !markdown) {
+      std::fprintf(stderr, "describe: name a component type or a composite file, or pass --markdown\n");
+      return exit_usage;
+    }
+    return describe_command(common, what, markdown, out_file);
+  }
+  if (*schema_cmd) return schema_command(common, schema_out);
+  return exit_usage;
+}

@@ -1,0 +1,93 @@
+// Runs a task cycle by cycle: components step in topological order (or level by level on
+// a thread pool), delayed connections latch at the end of each cycle, signals are
+// collected in a deterministic order, failures are reported without stopping the host.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "agarre/host/task.hpp"
+
+namespace agarre {
+
+struct StepFailure {
+  std::string component;
+  std::uint64_t cycle = 0;
+  std::string what;
+};
+
+struct CycleReport {
+  std::uint64_t cycle = 0;
+  double time_s = 0.0;
+  double compute_s = 0.0;  // wall time spent stepping this cycle
+  bool overrun = false;    // wall clock: the cycle did not fit in its period
+};
+
+struct RunResult {
+  std::uint64_t cycles = 0;
+  double time_s = 0.0;          // task clock at the end
+  std::string stop_reason;      // "cycles", "duration", "done signal from x", "interrupted", "failure in x"
+  std::vector<StepFailure> failures;
+  std::vector<Signal> signals;  // everything raised, in cycle then execution order
+  std::uint64_t overruns = 0;
+  double median_compute_s = 0.0;
+  double max_compute_s = 0.0;
+  bool ok() const { return failures.empty(); }
+};
+
+class ThreadPool;
+
+class Executor {
+ public:
+  explicit Executor(Task& task);
+  ~Executor();
+  Executor(const Executor&) = delete;
+  Executor& operator=(const Executor&) = delete;
+
+  // Starts every component in order; on a refusal stops those already started.
+  Status start();
+  // One cycle at task time `time_s` (cycle numbers count from 0).
+  void step_cycle(double time_s);
+  void stop();
+  // start(), cycles until a stop condition, stop().
+  RunResult run(const std::function<void(const CycleReport&)>& on_cycle = {});
+  // Asks a running run() to stop after the current cycle (signal handlers, control channel).
+  void request_stop(std::string reason);
+
+  // Replaces a component between two cycles, handing its state over when it exports one.
+  std::optional<std::string> replace(std::size_t node, ComponentHandle replacement);
+
+  std::uint64_t cycle() const { return cycle_; }
+  const std::vector<Signal>& last_cycle_signals() const { return cycle_signals_; }
+  const std::vector<StepFailure>& failures() const { return failures_; }
+  // Called for every signal as cycles complete (a sequencer subscribes here).
+  void on_signal(std::function<void(const Signal&)> cb) { signal_callbacks_.push_back(std::move(cb)); }
+
+ private:
+  class NodeSink;
+  void step_node(std::size_t i, const StepContext& base);
+  void finish_cycle();
+
+  Task& task_;
+  std::vector<std::unique_ptr<NodeSink>> sinks_;
+  std::unique_ptr<ThreadPool> pool_;
+  std::uint64_t cycle_ = 0;
+  double time_s_ = 0.0;
+  bool started_ = false;
+  std::vector<Signal> cycle_signals_;
+  std::vector<Signal> all_signals_;
+  std::vector<StepFailure> failures_;
+  std::vector<std::uint64_t> failure_counts_;
+  std::mutex failure_mutex_;
+  std::vector<std::function<void(const Signal&)>> signal_callbacks_;
+  std::atomic<bool> stop_requested_{false};
+  std::string stop_reason_;
+  std::mutex stop_mutex_;
+};
+
+}  // namespace agarre

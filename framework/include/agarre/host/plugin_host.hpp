@@ -1,0 +1,94 @@
+// Finds, loads and unloads plugin libraries (Boost.DLL) from the search path only, reads
+// their manifests and creates component instances that keep their library mapped.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agarre/host/diagnostics.hpp"
+#include "agarre/plugin.hpp"
+
+namespace agarre {
+
+// Deletes a plugin-made component, then drops its reference to the library, so a library
+// is never unmapped while an object it made is alive.
+struct ComponentDeleter {
+  std::shared_ptr<void> library;
+  void operator()(Component* c) const { delete c; }
+};
+using ComponentHandle = std::unique_ptr<Component, ComponentDeleter>;
+
+// A component that is not from a plugin (tests, built-ins).
+template <class C, class... Args>
+ComponentHandle make_local_component(Args&&... args) {
+  return ComponentHandle(new C(std::forward<Args>(args)...), ComponentDeleter{});
+}
+
+struct ComponentType {
+  std::string type_name;
+  std::string summary;
+  InterfaceInfo manifest;  // as declared by a default-constructed prototype
+  std::string package;
+  std::string library_version;
+  std::filesystem::path library;
+  ComponentMaker make = nullptr;
+  std::shared_ptr<void> library_handle;
+};
+
+struct LibraryRecord {
+  std::filesystem::path path;
+  bool loaded = false;
+  std::string error;  // why it was refused, when !loaded
+  std::string package;
+  std::string library_version;
+  std::vector<std::string> types;
+};
+
+class PluginHost {
+ public:
+  PluginHost() = default;
+  PluginHost(const PluginHost&) = delete;
+  PluginHost& operator=(const PluginHost&) = delete;
+  ~PluginHost();
+
+  // Directories searched for plugin libraries (*.so), in the order added.
+  void add_search_path(const std::filesystem::path& dir);
+  // AGARRE_PLUGIN_PATH (colon-separated) and the install prefix's plugin folder.
+  void add_environment_and_default_paths();
+  const std::vector<std::filesystem::path>& search_paths() const { return search_paths_; }
+  bool on_search_path(const std::filesystem::path& file) const;
+
+  // Loads every library on the search path not loaded yet. A library that cannot be
+  // loaded becomes a warning (and is remembered for hints); it never stops the others.
+  void discover(Diagnostics& diags);
+  // Loads one library; returns why it was refused. Only files on the search path are
+  // accepted unless `anywhere` is set (tests of broken fixtures).
+  std::optional<std::string> load_library(const std::filesystem::path& file, bool anywhere = false);
+  // Forgets a library's types; it is unmapped once the last instance it made is gone.
+  bool unload_library(const std::filesystem::path& file);
+
+  const ComponentType* find(std::string_view type_name) const;
+  std::vector<std::string> type_names() const;
+  std::vector<const ComponentType*> types() const;
+  const std::vector<LibraryRecord>& libraries() const { return libraries_; }
+  // File names of libraries that failed to load or loaded partly (hints for unknown types).
+  std::vector<std::string> failed_libraries() const;
+
+  // Creates an instance of `type_name`; on failure returns null and sets `error`.
+  ComponentHandle create(std::string_view type_name, std::string& error) const;
+
+ private:
+  std::vector<std::filesystem::path> search_paths_;
+  std::vector<LibraryRecord> libraries_;
+  std::map<std::string, ComponentType, std::less<>> types_;
+};
+
+// Explains a dlopen failure of `file` in words: missing dependency, undefined symbol,
+// not a shared library (Boost.DLL discards dlerror(), so this re-probes).
+std::string explain_load_failure(const std::filesystem::path& file);
+
+}  // namespace agarre

@@ -1,0 +1,72 @@
+// A loaded task: every component instantiated, parameterised, configured and connected,
+// with connections type-checked and the execution order fixed — all before the first
+// cycle. Building reports every problem at once.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agarre/host/flat_graph.hpp"
+#include "agarre/host/plugin_host.hpp"
+
+namespace agarre {
+
+struct TaskNode {
+  std::string path;
+  std::string type;
+  SourceLocation where;
+  ComponentHandle component;
+};
+
+struct TaskSettings {
+  std::string name;
+  ClockMode clock = ClockMode::wall;
+  double period_s = 0.04;
+  std::size_t clock_source = 0;  // node index, lockstep only
+  std::optional<std::uint64_t> cycles;
+  std::optional<double> duration_s;
+  unsigned threads = 1;
+  ErrorPolicy on_error = ErrorPolicy::continue_run;
+};
+
+class Task {
+ public:
+  // Loads the plugins the task names, then instantiates and checks everything.
+  // Returns null when there were errors (all of them are in `diags`).
+  static std::unique_ptr<Task> from_file(const std::string& path, PluginHost& host,
+                                         const std::vector<ParamOverride>& overrides, Diagnostics& diags);
+  static std::unique_ptr<Task> build(const TaskDef& def, PluginHost& host, const std::vector<ParamOverride>& overrides,
+                                     Diagnostics& diags);
+  // Builds from components made in code (tests, benchmarks): nodes are given, edges by path.
+  static std::unique_ptr<Task> assemble(std::vector<TaskNode> nodes, std::vector<FlatEdge> edges,
+                                        TaskSettings settings, Diagnostics& diags);
+
+  const std::vector<TaskNode>& nodes() const { return nodes_; }
+  const std::vector<FlatEdge>& edges() const { return edges_; }
+  const TaskSettings& settings() const { return settings_; }
+  TaskSettings& settings() { return settings_; }
+  // Topological order (ties broken by declaration order) and parallel levels.
+  const std::vector<std::size_t>& order() const { return order_; }
+  const std::vector<std::vector<std::size_t>>& levels() const { return levels_; }
+  std::size_t find(std::string_view path) const;  // nodes().size() when absent
+
+  // Hot-swap seam, in two steps so that nothing changes until the replacement is known good:
+  // prepare checks interfaces, carries parameters over by name and configures it;
+  // commit rewires both sides and returns the old component. Call between cycles only.
+  std::optional<std::string> prepare_replacement(std::size_t index, Component& replacement) const;
+  ComponentHandle commit_replacement(std::size_t index, ComponentHandle replacement);
+
+ private:
+  Task() = default;
+  bool wire(Diagnostics& diags);
+  bool schedule(Diagnostics& diags);
+
+  std::vector<TaskNode> nodes_;
+  std::vector<FlatEdge> edges_;
+  TaskSettings settings_;
+  std::vector<std::size_t> order_;
+  std::vector<std::vector<std::size_t>> levels_;
+};
+
+}  // namespace agarre

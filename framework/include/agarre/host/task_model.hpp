@@ -1,0 +1,110 @@
+// What a task or composite file says, before any plugin is involved: components,
+// composites by file, connections, exported ports and parameters, each with its line.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agarre/host/diagnostics.hpp"
+
+namespace agarre {
+
+// "component.port" in a connection.
+struct Endpoint {
+  std::string component;
+  std::string port;
+  std::string str() const { return component + "." + port; }
+};
+
+struct ParamAssignment {
+  std::string name;
+  std::string value;
+  SourceLocation where;
+};
+
+struct ComponentDecl {
+  std::string id;
+  std::string type;
+  std::vector<ParamAssignment> params;
+  SourceLocation where;
+};
+
+struct CompositeDef;
+
+struct CompositeRef {
+  std::string id;
+  std::string file;  // as written, relative to the including file
+  std::vector<ParamAssignment> params;
+  SourceLocation where;
+  std::shared_ptr<const CompositeDef> def;  // null when the file could not be read
+};
+
+struct ConnectionDecl {
+  Endpoint from;
+  Endpoint to;
+  unsigned delay = 0;  // cycles; > 0 makes a feedback edge legal
+  SourceLocation where;
+};
+
+struct ExportedInput {
+  std::string name;
+  std::vector<Endpoint> targets;  // inner inputs fed by this input
+  std::string doc;
+  SourceLocation where;
+};
+
+struct ExportedOutput {
+  std::string name;
+  Endpoint source;  // the inner output this output shows
+  std::string doc;
+  SourceLocation where;
+};
+
+struct ExportedParam {
+  std::string name;
+  std::vector<Endpoint> targets;  // inner component.parameter pairs set by this parameter
+  std::optional<std::string> default_value;
+  std::string doc;
+  SourceLocation where;
+};
+
+// The body shared by tasks and composites.
+struct GraphDef {
+  std::vector<ComponentDecl> components;
+  std::vector<CompositeRef> composites;
+  std::vector<ConnectionDecl> connections;
+};
+
+// A composite (a behavior is one): a graph of components with exported interfaces, which is
+// itself a component of the kind its interfaces give (thesis §3.1.1).
+struct CompositeDef : GraphDef {
+  std::string name;
+  std::string doc;
+  std::string file;
+  SourceLocation where;
+  std::vector<ExportedInput> inputs;
+  std::vector<ExportedOutput> outputs;
+  std::vector<ExportedParam> params;
+};
+
+enum class ClockMode { wall, free, lockstep };
+enum class ErrorPolicy { continue_run, stop_run };
+
+struct TaskDef : GraphDef {
+  std::string name;
+  std::string file;
+  SourceLocation where;
+  std::vector<std::string> plugin_paths;  // resolved against the task file's folder
+  ClockMode clock = ClockMode::wall;
+  double period_s = 0.04;
+  std::string clock_source;  // component id for lockstep
+  SourceLocation clock_where;
+  std::optional<std::uint64_t> cycles;
+  std::optional<double> duration_s;
+  unsigned threads = 1;
+  ErrorPolicy on_error = ErrorPolicy::continue_run;
+};
+
+}  // namespace agarre

@@ -1,0 +1,223 @@
+#include "agarre/host/executor.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include "thread_pool.hpp"
+
+namespace agarre {
+
+// Collects one component's signals during its step; merged in execution order afterwards
+// so that parallel levels still give a deterministic signal order.
+class Executor::NodeSink final : public SignalSink {
+ public:
+  explicit NodeSink(std::string path) : path_(std::move(path)) {}
+  void raise(std::string_view name, std::string_view detail) override {
+    pending.push_back(Signal{path_, std::string(name), std::string(detail), 0, 0.0});
+  }
+  std::vector<Signal> pending;
+
+ private:
+  std::string path_;
+};
+
+Executor::Executor(Task& task) : task_(task) {
+  for (const auto& n : task_.nodes()) sinks_.push_back(std::make_unique<NodeSink>(n.path));
+  failure_counts_.assign(task_.nodes().size(), 0);
+  const unsigned threads = task_.settings().threads;
+  std::size_t widest = 0;
+  for (const auto& l : task_.levels()) widest = std::max(widest, l.size());
+  if (threads > 1 && widest > 1) pool_ = std::make_unique<ThreadPool>(threads - 1);
+}
+
+Executor::~Executor() {
+  if (started_) stop();
+}
+
+Status Executor::start() {
+  const auto& order = task_.order();
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const auto& node = task_.nodes()[order[k]];
+    Status st;
+    try {
+      st = node.component->start();
+    } catch (const std::exception& e) {
+      st = Status::refuse(std::string("threw: ") + e.what());
+    }
+    if (!st) {
+      for (std::size_t j = k; j-- > 0;) task_.nodes()[order[j]].component->stop();
+      return Status::refuse("component '" + node.path + "' (" + node.type + ") did not start: " + st.message);
+    }
+  }
+  started_ = true;
+  return Status::success();
+}
+
+void Executor::stop() {
+  if (!started_) return;
+  const auto& order = task_.order();
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    try {
+      task_.nodes()[*it].component->stop();
+    } catch (const std::exception&) {
+      // stop() must not throw; a failing stop cannot undo anything, so the others still stop.
+    }
+  }
+  started_ = false;
+}
+
+void Executor::step_node(std::size_t i, const StepContext& base) {
+  Component& c = *task_.nodes()[i].component;
+  c.begin_cycle(Stamp{cycle_, time_s_});
+  const StepContext ctx(base.cycle(), base.time_s(), base.period_s(), *sinks_[i]);
+  const auto fail = [&](std::string what) {
+    for (auto& o : c.outputs()) o->clear();  // no half-written values downstream
+    sinks_[i]->raise(signal::failed, what);
+    std::lock_guard<std::mutex> lock(failure_mutex_);
+    ++failure_counts_[i];
+    failures_.push_back({task_.nodes()[i].path, cycle_, std::move(what)});
+  };
+  try {
+    c.step(ctx);
+  } catch (const std::exception& e) {
+    fail(e.what());
+  } catch (...) {
+    fail("non-standard exception");
+  }
+}
+
+void Executor::step_cycle(double time_s) {
+  time_s_ = time_s;
+  struct NullSink final : SignalSink {
+    void raise(std::string_view, std::string_view) override {}
+  } null_sink;
+  const StepContext base(cycle_, time_s, task_.settings().period_s, null_sink);
+  if (pool_) {
+    for (const auto& level : task_.levels()) {
+      if (level.size() == 1) {
+        step_node(level[0], base);
+      } else {
+        pool_->parallel_for(level.size(), [&](std::size_t k) { step_node(level[k], base); });
+      }
+    }
+  } else {
+    for (auto i : task_.order()) step_node(i, base);
+  }
+  finish_cycle();
+}
+
+void Executor::finish_cycle() {
+  for (const auto& n : task_.nodes())
+    for (const auto& in : n.component->inputs()) in->latch();
+  cycle_signals_.clear();
+  for (auto i : task_.order()) {
+    for (auto& s : sinks_[i]->pending) {
+      s.cycle = cycle_;
+      s.time_s = time_s_;
+      cycle_signals_.push_back(std::move(s));
+    }
+    sinks_[i]->pending.clear();
+  }
+  for (const auto& s : cycle_signals_) {
+    for (const auto& cb : signal_callbacks_) cb(s);
+    if (s.name == signal::done) request_stop("done signal from " + s.component);
+    if (s.name == signal::failed && task_.settings().on_error == ErrorPolicy::stop_run)
+      request_stop("failure in " + s.component + ": " + s.detail);
+  }
+  all_signals_.insert(all_signals_.end(), cycle_signals_.begin(), cycle_signals_.end());
+  ++cycle_;
+}
+
+void Executor::request_stop(std::string reason) {
+  std::lock_guard<std::mutex> lock(stop_mutex_);
+  if (!stop_requested_.exchange(true)) stop_reason_ = std::move(reason);
+}
+
+std::optional<std::string> Executor::replace(std::size_t node, ComponentHandle replacement) {
+  if (node >= task_.nodes().size()) return "no such component";
+  if (!replacement) return "no replacement given";
+  if (auto err = task_.prepare_replacement(node, *replacement)) return err;
+  const auto state = task_.nodes()[node].component->export_state();
+  if (!state.empty()) {
+    ByteReader r(state.data(), state.size());
+    try {
+      if (auto st = replacement->import_state(r); !st) return "the replacement refused the state hand-over: " + st.message;
+    } catch (const std::exception& e) {
+      return std::string("the replacement failed to import the state: ") + e.what();
+    }
+  }
+  if (started_) {
+    Status st;
+    try {
+      st = replacement->start();
+    } catch (const std::exception& e) {
+      st = Status::refuse(std::string("threw: ") + e.what());
+    }
+    if (!st) return "the replacement did not start: " + st.message;
+  }
+  ComponentHandle old = task_.commit_replacement(node, std::move(replacement));
+  if (started_) {
+    try {
+      old->stop();
+    } catch (const std::exception&) {
+      // The old instance is going away either way.
+    }
+  }
+  return std::nullopt;
+}
+
+RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle) {
+  RunResult result;
+  const auto& s = task_.settings();
+  if (auto st = start(); !st) {
+    result.stop_reason = st.message;
+    result.failures.push_back({"", 0, st.message});
+    return result;
+  }
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(s.period_s));
+  std::vector<double> compute;
+  const ClockSource* sim = s.clock == ClockMode::lockstep ? task_.nodes()[s.clock_source].component->clock_source() : nullptr;
+  while (!stop_requested_.load()) {
+    if (s.cycles && cycle_ >= *s.cycles) {
+      request_stop("cycles");
+      break;
+    }
+    const double t = sim ? sim->now_s() : static_cast<double>(cycle_) * s.period_s;
+    if (s.duration_s && t >= *s.duration_s - 1e-12) {
+      request_stop("duration");
+      break;
+    }
+    const auto begin = clock::now();
+    const auto cycle_no = cycle_;
+    step_cycle(t);
+    const double dt = std::chrono::duration<double>(clock::now() - begin).count();
+    compute.push_back(dt);
+    CycleReport rep{cycle_no, t, dt, false};
+    if (s.clock == ClockMode::wall) {
+      const auto deadline = t0 + period * static_cast<clock::rep>(cycle_);
+      if (clock::now() > deadline) {
+        rep.overrun = true;
+        ++result.overruns;
+      } else {
+        std::this_thread::sleep_until(deadline);
+      }
+    }
+    if (on_cycle) on_cycle(rep);
+  }
+  stop();
+  result.cycles = cycle_;
+  result.time_s = sim ? sim->now_s() : static_cast<double>(cycle_) * s.period_s;
+  result.stop_reason = stop_reason_;
+  result.failures = failures_;
+  result.signals = all_signals_;
+  if (!compute.empty()) {
+    std::sort(compute.begin(), compute.end());
+    result.median_compute_s = compute[compute.size() / 2];
+    result.max_compute_s = compute.back();
+  }
+  return result;
+}
+
+}  // namespace agarre

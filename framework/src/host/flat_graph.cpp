@@ -1,0 +1,244 @@
+#include "agarre/host/flat_graph.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <variant>
+
+namespace agarre {
+
+namespace {
+
+struct Scope {
+  std::string prefix;
+  const GraphDef* graph = nullptr;
+  std::string file;
+  std::map<std::string, std::size_t> nodes;  // local id -> node index
+  struct Child {
+    const CompositeRef* ref = nullptr;
+    std::unique_ptr<Scope> scope;
+    std::size_t flat_index = 0;  // into FlatGraph::composites
+  };
+  std::map<std::string, Child> composites;
+  std::vector<std::string> ids() const {
+    std::vector<std::string> out;
+    for (const auto& [k, v] : nodes) out.push_back(k);
+    for (const auto& [k, v] : composites) out.push_back(k);
+    return out;
+  }
+};
+
+using PortRef = std::pair<std::size_t, std::string>;
+
+class Flattener {
+ public:
+  Flattener(FlatGraph& g, Diagnostics& d) : g_(g), diags_(d) {}
+
+  std::unique_ptr<Scope> expand(const GraphDef& graph, const std::string& file, const std::string& prefix, int depth,
+                                const CompositeDef* def = nullptr) {
+    auto scope = std::make_unique<Scope>();
+    scope->prefix = prefix;
+    scope->graph = &graph;
+    scope->file = file;
+    for (const auto& c : graph.components) {
+      scope->nodes[c.id] = g_.nodes.size();
+      g_.nodes.push_back({prefix + c.id, c.type, c.params, c.where});
+    }
+    for (const auto& ref : graph.composites) {
+      if (!ref.def) continue;  // the loader reported why
+      Scope::Child child;
+      child.ref = &ref;
+      child.scope = expand(*ref.def, ref.def->file, prefix + ref.id + "/", depth + 1, ref.def.get());
+      child.flat_index = g_.composites.size();
+      g_.composites.push_back({prefix + ref.id, ref.def.get(), {}});
+      pending_.push_back({depth + 1, child.flat_index, &ref});
+      scope->composites.emplace(ref.id, std::move(child));
+    }
+    // Exported ports and parameters are checked once per composite instance, here.
+    if (def) {
+      for (const auto& in : def->inputs)
+        for (const auto& t : in.targets) resolve_inputs(*scope, t, in.where);
+      for (const auto& out : def->outputs) resolve_output(*scope, out.source, out.where);
+    }
+    for (const auto& c : graph.connections) {
+      auto src = resolve_output(*scope, c.from, c.where);
+      auto dsts = resolve_inputs(*scope, c.to, c.where);
+      if (!src) continue;
+      for (const auto& d : dsts) g_.edges.push_back({src->first, src->second, d.first, d.second, c.delay, c.where});
+    }
+    return scope;
+  }
+
+  // Resolves every exported parameter of every composite to node parameters (inner
+  // composites first, since outer parameters may point at inner exported ones).
+  void resolve_parameters(Scope& scope) {
+    for (auto& [id, child] : scope.composites) {
+      resolve_parameters(*child.scope);
+      auto& fc = g_.composites[child.flat_index];
+      for (const auto& p : fc.def->params) {
+        auto& targets = fc.param_targets[p.name];
+        for (const auto& t : p.targets) {
+          if (auto it = child.scope->nodes.find(t.component); it != child.scope->nodes.end()) {
+            targets.emplace_back(it->second, t.port);
+          } else if (auto ct = child.scope->composites.find(t.component); ct != child.scope->composites.end()) {
+            const auto& inner = g_.composites[ct->second.flat_index];
+            auto ip = inner.param_targets.find(t.port);
+            if (ip == inner.param_targets.end()) {
+              diags_.error(p.where, "composite '" + t.component + "' has no parameter '" + t.port + "'",
+                           did_you_mean(t.port, names_of(inner.def->params)));
+            } else {
+              targets.insert(targets.end(), ip->second.begin(), ip->second.end());
+            }
+          } else {
+            diags_.error(p.where, "parameter '" + p.name + "' maps to unknown component '" + t.component + "'",
+                         did_you_mean(t.component, child.scope->ids()));
+          }
+        }
+      }
+    }
+  }
+
+  // Applies composite parameters, deepest composites first so that outer values win.
+  void apply_composite_parameters() {
+    std::stable_sort(pending_.begin(), pending_.end(), [](const Pending& a, const Pending& b) { return a.depth > b.depth; });
+    for (const auto& p : pending_) {
+      const auto& fc = g_.composites[p.flat_index];
+      for (const auto& ep : fc.def->params)
+        if (ep.default_value) assign(fc, ep.name, *ep.default_value, ep.where);
+      for (const auto& a : p.ref->params) {
+        if (!fc.param_targets.count(a.name)) {
+          diags_.error(a.where, "composite '" + p.ref->id + "' (" + p.ref->file + ") has no parameter '" + a.name + "'",
+                       hint(a.name, names_of(fc.def->params), "parameters"));
+          continue;
+        }
+        assign(fc, a.name, a.value, a.where);
+      }
+    }
+  }
+
+ private:
+  struct Pending {
+    int depth;
+    std::size_t flat_index;
+    const CompositeRef* ref;
+  };
+
+  template <class T>
+  static std::vector<std::string> names_of(const std::vector<T>& v) {
+    std::vector<std::string> out;
+    for (const auto& x : v) out.push_back(x.name);
+    return out;
+  }
+  static std::string hint(const std::string& word, const std::vector<std::string>& names, const char* what) {
+    auto h = did_you_mean(word, names);
+    if (!h.empty()) return h;
+    return names.empty() ? std::string("it has no ") + what : std::string(what) + ": " + join(names);
+  }
+
+  void assign(const FlatComposite& fc, const std::string& name, const std::string& value, const SourceLocation& where) {
+    for (const auto& [node, param] : fc.param_targets.at(name)) g_.nodes[node].params.push_back({param, value, where});
+  }
+
+  std::optional<PortRef> resolve_output(Scope& scope, const Endpoint& ep, const SourceLocation& where) {
+    if (auto it = scope.nodes.find(ep.component); it != scope.nodes.end()) return PortRef{it->second, ep.port};
+    if (auto it = scope.composites.find(ep.component); it != scope.composites.end()) {
+      const auto& def = *it->second.ref->def;
+      for (const auto& o : def.outputs)
+        if (o.name == ep.port) return resolve_output(*it->second.scope, o.source, o.where);
+      diags_.error(where, "composite '" + ep.component + "' (" + it->second.ref->file + ") has no output '" + ep.port + "'",
+                   hint(ep.port, names_of(def.outputs), "outputs"));
+      return std::nullopt;
+    }
+    unknown_component(scope, ep, where);
+    return std::nullopt;
+  }
+
+  std::vector<PortRef> resolve_inputs(Scope& scope, const Endpoint& ep, const SourceLocation& where) {
+    if (auto it = scope.nodes.find(ep.component); it != scope.nodes.end()) return {PortRef{it->second, ep.port}};
+    if (auto it = scope.composites.find(ep.component); it != scope.composites.end()) {
+      const auto& def = *it->second.ref->def;
+      for (const auto& i : def.inputs) {
+        if (i.name != ep.port) continue;
+        std::vector<PortRef> out;
+        for (const auto& t : i.targets) {
+          auto more = resolve_inputs(*it->second.scope, t, i.where);
+          out.insert(out.end(), more.begin(), more.end());
+        }
+        return out;
+      }
+      diags_.error(where, "composite '" + ep.component + "' (" + it->second.ref->file + ") has no input '" + ep.port + "'",
+                   hint(ep.port, names_of(def.inputs), "inputs"));
+      return {};
+    }
+    unknown_component(scope, ep, where);
+    return {};
+  }
+
+  void unknown_component(const Scope& scope, const Endpoint& ep, const SourceLocation& where) {
+    const auto ids = scope.ids();
+    auto h = did_you_mean(ep.component, ids);
+    if (h.empty()) h = ids.empty() ? "there are no components here" : "components here: " + join(ids);
+    diags_.error(where, "connection names unknown component '" + ep.component + "'", h);
+  }
+
+  FlatGraph& g_;
+  Diagnostics& diags_;
+  std::vector<Pending> pending_;
+};
+
+}  // namespace
+
+std::size_t FlatGraph::find_node(std::string_view path) const {
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    if (nodes[i].path == path) return i;
+  return nodes.size();
+}
+
+FlatGraph flatten(const TaskDef& task, Diagnostics& diags) {
+  FlatGraph g;
+  Flattener f(g, diags);
+  auto root = f.expand(task, task.file, "", 0);
+  f.resolve_parameters(*root);
+  f.apply_composite_parameters();
+  return g;
+}
+
+std::variant<ParamOverride, std::string> parse_override(std::string_view text) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos) return "expected 'component.parameter=value', got '" + std::string(text) + "'";
+  const std::string target(text.substr(0, eq));
+  const auto dot = target.rfind('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == target.size())
+    return "expected 'component.parameter=value', got '" + std::string(text) + "'";
+  return ParamOverride{target, std::string(text.substr(eq + 1))};
+}
+
+void apply_overrides(FlatGraph& g, const std::vector<ParamOverride>& overrides, Diagnostics& diags) {
+  for (const auto& o : overrides) {
+    const SourceLocation where{"--set " + o.target + "=" + o.value, 0};
+    const auto dot = o.target.rfind('.');
+    const std::string path = o.target.substr(0, dot);
+    const std::string param = o.target.substr(dot + 1);
+    if (const auto n = g.find_node(path); n < g.nodes.size()) {
+      g.nodes[n].params.push_back({param, o.value, where});
+      continue;
+    }
+    auto fc = std::find_if(g.composites.begin(), g.composites.end(), [&](const FlatComposite& c) { return c.path == path; });
+    if (fc != g.composites.end()) {
+      auto it = fc->param_targets.find(param);
+      if (it == fc->param_targets.end()) {
+        std::vector<std::string> names;
+        for (const auto& [k, v] : fc->param_targets) names.push_back(k);
+        diags.error(where, "composite '" + path + "' has no parameter '" + param + "'", did_you_mean(param, names));
+        continue;
+      }
+      for (const auto& [node, p] : it->second) g.nodes[node].params.push_back({p, o.value, where});
+      continue;
+    }
+    std::vector<std::string> paths;
+    for (const auto& n : g.nodes) paths.push_back(n.path);
+    for (const auto& c : g.composites) paths.push_back(c.path);
+    diags.error(where, "no component or composite named '" + path + "'", did_you_mean(path, paths));
+  }
+}
+
+}  // namespace agarre

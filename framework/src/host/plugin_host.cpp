@@ -1,0 +1,240 @@
+#include "agarre/host/plugin_host.hpp"
+
+#include <cxxabi.h>
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <boost/dll/shared_library.hpp>
+#include <cstdlib>
+#include <regex>
+
+namespace agarre {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string demangle(const std::string& symbol) {
+  int status = 0;
+  std::unique_ptr<char, void (*)(void*)> out(abi::__cxa_demangle(symbol.c_str(), nullptr, nullptr, &status), std::free);
+  return status == 0 && out ? std::string(out.get()) : symbol;
+}
+
+std::string describe_stamp_mismatch(const AbiStamp& s) {
+  const AbiStamp host = current_abi_stamp(AGARRE_VERSION_STRING);
+  const std::string built = std::string(" (built against agarre ") + (s.framework_version ? s.framework_version : "?") + ")";
+  if (s.magic != host.magic) return "its 'agarre_plugin_abi' stamp is corrupt (bad magic number)";
+  if (s.abi_version != host.abi_version)
+    return "it was built for plugin ABI " + std::to_string(s.abi_version) + built + ", this host uses plugin ABI " +
+           std::to_string(host.abi_version) + " (agarre " + AGARRE_VERSION_STRING + "); rebuild the plugin";
+  if (s.cxx_abi != host.cxx_abi)
+    return "it was built with _GLIBCXX_USE_CXX11_ABI=" + std::to_string(s.cxx_abi) + ", this host with " +
+           std::to_string(host.cxx_abi) + "; rebuild the plugin";
+  if (s.compiler_major != host.compiler_major)
+    return "it was built with compiler id " + std::to_string(s.compiler_major) + ", this host with " +
+           std::to_string(host.compiler_major) + "; rebuild the plugin with the same compiler";
+  return {};
+}
+
+}  // namespace
+
+std::string explain_load_failure(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return "file not found";
+  if (!fs::is_regular_file(file, ec)) return "not a regular file";
+  dlerror();
+  void* h = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (h != nullptr) {
+    ::dlclose(h);
+    return "the dynamic loader refused it at first and accepted it on a second try";
+  }
+  const char* raw = dlerror();
+  const std::string text = raw ? raw : "unknown dynamic loader error";
+  std::smatch m;
+  static const std::regex missing_dep(R"(^(?:.*?): ([^:]+): cannot open shared object file)");
+  static const std::regex undefined(R"(undefined symbol: (\S+))");
+  if (std::regex_search(text, m, missing_dep) && m[1] != file.string())
+    return "missing dependency '" + m[1].str() +
+           "': it is not on the library search path (install it, or fix RPATH / LD_LIBRARY_PATH)";
+  if (std::regex_search(text, m, undefined))
+    return "undefined symbol '" + demangle(m[1].str()) + "' (a dependency is missing or of another version)";
+  if (text.find("invalid ELF header") != std::string::npos || text.find("file too short") != std::string::npos)
+    return "not a shared library (" + text + ")";
+  return text;
+}
+
+PluginHost::~PluginHost() {
+  // Types hold library references; drop them before the records (instances keep their own).
+  types_.clear();
+}
+
+void PluginHost::add_search_path(const fs::path& dir) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(dir, ec);
+  if (ec) p = dir;
+  if (std::find(search_paths_.begin(), search_paths_.end(), p) == search_paths_.end()) search_paths_.push_back(p);
+}
+
+void PluginHost::add_environment_and_default_paths() {
+  if (const char* env = std::getenv("AGARRE_PLUGIN_PATH")) {
+    std::string s = env;
+    std::size_t start = 0;
+    while (start <= s.size()) {
+      const auto end = s.find(':', start);
+      const auto item = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      if (!item.empty()) add_search_path(item);
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+  }
+#ifdef AGARRE_INSTALL_PLUGIN_DIR_ABS
+  add_search_path(AGARRE_INSTALL_PLUGIN_DIR_ABS);
+#endif
+}
+
+bool PluginHost::on_search_path(const fs::path& file) const {
+  std::error_code ec;
+  const fs::path parent = fs::weakly_canonical(file, ec).parent_path();
+  return std::find(search_paths_.begin(), search_paths_.end(), parent) != search_paths_.end();
+}
+
+void PluginHost::discover(Diagnostics& diags) {
+  for (const auto& dir : search_paths_) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+      if (e.path().extension() == ".so" && e.is_regular_file(ec)) files.push_back(e.path());
+    std::sort(files.begin(), files.end());  // deterministic load order
+    for (const auto& f : files) {
+      const bool known = std::any_of(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == f; });
+      if (known) continue;
+      if (auto why = load_library(f)) diags.warning({f.string(), 0}, "plugin library not loaded: " + *why);
+    }
+  }
+}
+
+std::optional<std::string> PluginHost::load_library(const fs::path& file_in, bool anywhere) {
+  std::error_code ec;
+  const fs::path file = fs::weakly_canonical(file_in, ec);
+  const auto refuse = [&](std::string why) -> std::optional<std::string> {
+    auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == file; });
+    if (it == libraries_.end()) it = libraries_.insert(libraries_.end(), LibraryRecord{file, false, {}, {}, {}, {}});
+    it->loaded = false;
+    it->error = why;
+    return why;
+  };
+  if (!anywhere && !on_search_path(file))
+    return refuse("it is not in a plugin search path directory (search path: " +
+                  join([&] {
+                    std::vector<std::string> v;
+                    for (const auto& p : search_paths_) v.push_back(p.string());
+                    return v;
+                  }()) + ")");
+
+  std::shared_ptr<boost::dll::shared_library> lib;
+  try {
+    lib = std::make_shared<boost::dll::shared_library>(
+        file.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+  } catch (const std::exception&) {
+    return refuse("cannot load: " + explain_load_failure(file));
+  }
+  if (!lib->has("agarre_plugin_abi"))
+    return refuse("not an agarre plugin: it exports no 'agarre_plugin_abi' symbol (add AGARRE_PLUGIN(...) to one of its source files)");
+  const auto& stamp = lib->get<const AbiStamp>("agarre_plugin_abi");
+  if (auto why = describe_stamp_mismatch(stamp); !why.empty()) return refuse("refused: " + why);
+  if (!lib->has("agarre_plugin_entry"))
+    return refuse("not an agarre plugin: it exports no 'agarre_plugin_entry' function");
+
+  const PluginInfo* info = nullptr;
+  try {
+    info = lib->get<const PluginInfo*()>("agarre_plugin_entry")();
+  } catch (const std::exception& e) {
+    return refuse(std::string("its plugin entry threw: ") + e.what());
+  }
+  if (info == nullptr) return refuse("its plugin entry returned no plugin description");
+
+  LibraryRecord record{file, true, {}, info->package, info->library_version, {}};
+  std::vector<ComponentType> found;
+  std::vector<std::string> problems;
+  for (const auto& f : info->components) {
+    if (types_.count(f.type_name)) {
+      problems.push_back("component type '" + f.type_name + "' is already provided by " +
+                         types_.find(f.type_name)->second.library.string());
+      continue;
+    }
+    try {
+      std::unique_ptr<Component> prototype = f.make();
+      found.push_back(ComponentType{f.type_name, f.summary, prototype->interface_info(), info->package,
+                                    info->library_version, file, f.make, lib});
+    } catch (const std::exception& e) {
+      problems.push_back("the constructor of '" + f.type_name + "' threw: " + e.what());
+    } catch (...) {
+      problems.push_back("the constructor of '" + f.type_name + "' threw a non-standard exception");
+    }
+  }
+  if (found.empty() && !problems.empty()) return refuse(join(problems, "; "));
+  // The good components of a partly broken library stay usable; the rest is reported.
+  if (!problems.empty()) record.error = join(problems, "; ");
+  for (auto& t : found) {
+    record.types.push_back(t.type_name);
+    types_.emplace(t.type_name, std::move(t));
+  }
+  auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == file; });
+  const std::string partial = record.error;
+  if (it == libraries_.end()) libraries_.push_back(std::move(record));
+  else *it = std::move(record);
+  if (!partial.empty()) return "partly loaded: " + partial;
+  return std::nullopt;
+}
+
+bool PluginHost::unload_library(const fs::path& file_in) {
+  std::error_code ec;
+  const fs::path file = fs::weakly_canonical(file_in, ec);
+  auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == file; });
+  if (it == libraries_.end()) return false;
+  for (const auto& t : it->types) types_.erase(t);
+  libraries_.erase(it);
+  return true;
+}
+
+const ComponentType* PluginHost::find(std::string_view type_name) const {
+  auto it = types_.find(type_name);
+  return it == types_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> PluginHost::type_names() const {
+  std::vector<std::string> out;
+  for (const auto& [name, t] : types_) out.push_back(name);
+  return out;
+}
+
+std::vector<const ComponentType*> PluginHost::types() const {
+  std::vector<const ComponentType*> out;
+  for (const auto& [name, t] : types_) out.push_back(&t);
+  return out;
+}
+
+std::vector<std::string> PluginHost::failed_libraries() const {
+  std::vector<std::string> out;
+  for (const auto& r : libraries_)
+    if (!r.error.empty()) out.push_back(r.path.filename().string());
+  return out;
+}
+
+ComponentHandle PluginHost::create(std::string_view type_name, std::string& error) const {
+  const ComponentType* t = find(type_name);
+  if (!t) {
+    error = "unknown component type '" + std::string(type_name) + "'";
+    return nullptr;
+  }
+  try {
+    return ComponentHandle(t->make().release(), ComponentDeleter{t->library_handle});
+  } catch (const std::exception& e) {
+    error = "the constructor of '" + t->type_name + "' threw: " + e.what();
+  } catch (...) {
+    error = "the constructor of '" + t->type_name + "' threw a non-standard exception";
+  }
+  return nullptr;
+}
+
+}  // namespace agarre

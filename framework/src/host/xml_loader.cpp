@@ -1,0 +1,383 @@
+#include "agarre/host/xml_loader.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace agarre {
+namespace fs = std::filesystem;
+using tinyxml2::XMLElement;
+
+namespace {
+
+// Reads one file tree (a task and the composites it includes), sharing parsed composites.
+class Reader {
+ public:
+  explicit Reader(Diagnostics& diags) : diags_(diags) {}
+
+  TaskDef task_from_text(const std::string& text, const std::string& path) {
+    TaskDef task;
+    task.file = path;
+    tinyxml2::XMLDocument doc;
+    const XMLElement* root = parse(doc, text, path);
+    if (!root) return task;
+    if (std::string_view(root->Name()) != "task") {
+      diags_.error(at(path, root), "the root element is <" + std::string(root->Name()) + ">, a task file needs <task>",
+                   root_hint(root->Name(), "task"));
+      return task;
+    }
+    stack_.push_back(canonical(path));
+    read_task(root, path, task);
+    stack_.pop_back();
+    return task;
+  }
+
+  std::shared_ptr<const CompositeDef> composite_file(const std::string& path, const SourceLocation& included_at) {
+    const std::string key = canonical(path);
+    if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) {
+      diags_.error(included_at, "composite file '" + path + "' includes itself (through " + join(stack_, " -> ") + ")");
+      return nullptr;
+    }
+    if (auto it = cache_.find(key); it != cache_.end()) return it->second;
+    std::string text;
+    if (!read_file(path, text)) {
+      diags_.error(included_at, "cannot read composite file '" + path + "': " + last_io_error_);
+      return nullptr;
+    }
+    tinyxml2::XMLDocument doc;
+    const XMLElement* root = parse(doc, text, path);
+    if (!root) return nullptr;
+    const std::string_view rn = root->Name();
+    if (rn != "composite" && rn != "behavior") {
+      diags_.error(at(path, root), "the root element is <" + std::string(rn) + ">, a composite file needs <composite> or <behavior>",
+                   root_hint(root->Name(), "composite"));
+      return nullptr;
+    }
+    auto def = std::make_shared<CompositeDef>();
+    def->file = path;
+    def->where = at(path, root);
+    stack_.push_back(key);
+    read_composite(root, path, *def);
+    stack_.pop_back();
+    cache_[key] = def;
+    return def;
+  }
+
+  bool read_file(const std::string& path, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+      last_io_error_ = "it is a directory";
+      return false;
+    }
+    if (!in) {
+      last_io_error_ = fs::exists(path, ec) ? "permission denied" : "no such file";
+      return false;
+    }
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return true;
+  }
+  std::string last_io_error_;
+
+ private:
+  static std::string canonical(const std::string& path) {
+    std::error_code ec;
+    auto p = fs::weakly_canonical(path, ec);
+    return ec ? path : p.string();
+  }
+  static SourceLocation at(const std::string& file, const XMLElement* e) { return {file, e ? e->GetLineNum() : 0}; }
+  static std::string root_hint(const char* got, const char* want) {
+    return did_you_mean(got, {want}).empty() ? "" : "did you mean <" + std::string(want) + ">?";
+  }
+
+  const XMLElement* parse(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& path) {
+    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+      std::string what = doc.ErrorStr() ? doc.ErrorStr() : "malformed XML";
+      // tinyxml2 prefixes "Error=XML_ERROR_... ErrorID=n (0x..) Line number=n: "; keep its reason only.
+      if (auto p = what.find(": "); p != std::string::npos && what.rfind("Error=", 0) == 0) what = what.substr(p + 2);
+      diags_.error({path, doc.ErrorLineNum()}, "malformed XML: " + what);
+      return nullptr;
+    }
+    const XMLElement* root = doc.RootElement();
+    if (!root) diags_.error({path, 1}, "the file has no root element");
+    return root;
+  }
+
+  // Reports attributes of `e` not in `allowed`.
+  void check_attributes(const XMLElement* e, const std::string& file, std::initializer_list<const char*> allowed) {
+    std::vector<std::string> names(allowed.begin(), allowed.end());
+    for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+      if (std::find(names.begin(), names.end(), a->Name()) == names.end())
+        diags_.error(at(file, e), "unknown attribute '" + std::string(a->Name()) + "' on <" + e->Name() + ">",
+                     hint_or_list(a->Name(), names, "attributes"));
+    }
+  }
+  static std::string hint_or_list(const std::string& word, const std::vector<std::string>& names, const char* what) {
+    auto h = did_you_mean(word, names);
+    return h.empty() ? std::string("valid ") + what + ": " + join(names) : h;
+  }
+
+  // A required attribute; reports its absence.
+  std::optional<std::string> required(const XMLElement* e, const std::string& file, const char* name) {
+    const char* v = e->Attribute(name);
+    if (!v || !*v) {
+      diags_.error(at(file, e), "<" + std::string(e->Name()) + "> needs a non-empty '" + name + "' attribute");
+      return std::nullopt;
+    }
+    return std::string(v);
+  }
+
+  static bool valid_id(std::string_view id) {
+    if (id.empty()) return false;
+    for (char c : id)
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+    return true;
+  }
+
+  std::optional<Endpoint> endpoint(const std::string& text, const SourceLocation& where, const char* attr) {
+    const auto dot = text.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == text.size() || text.find('.', dot + 1) != std::string::npos) {
+      diags_.error(where, "'" + std::string(attr) + "' must be 'component.port', got '" + text + "'");
+      return std::nullopt;
+    }
+    return Endpoint{text.substr(0, dot), text.substr(dot + 1)};
+  }
+
+  std::vector<Endpoint> endpoints(const std::string& text, const SourceLocation& where, const char* attr) {
+    std::vector<Endpoint> out;
+    std::istringstream is(text);
+    std::string item;
+    while (is >> item)
+      if (auto ep = endpoint(item, where, attr)) out.push_back(*ep);
+    return out;
+  }
+
+  std::vector<ParamAssignment> params_of(const XMLElement* e, const std::string& file) {
+    std::vector<ParamAssignment> out;
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      if (std::string_view(c->Name()) != "param") {
+        diags_.error(at(file, c), "unexpected <" + std::string(c->Name()) + "> inside <" + e->Name() + ">",
+                     did_you_mean(c->Name(), {"param"}).empty() ? "only <param name=\"...\" value=\"...\"/> is allowed here"
+                                                                  : "did you mean <param>?");
+        continue;
+      }
+      check_attributes(c, file, {"name", "value"});
+      auto name = required(c, file, "name");
+      const char* value = c->Attribute("value");
+      if (!value) {
+        diags_.error(at(file, c), "<param> needs a 'value' attribute");
+        continue;
+      }
+      if (!name) continue;
+      for (const auto& p : out)
+        if (p.name == *name)
+          diags_.error(at(file, c), "parameter '" + *name + "' is set twice (first at line " + std::to_string(p.where.line) + ")");
+      out.push_back({*name, value, at(file, c)});
+    }
+    return out;
+  }
+
+  // Reads a graph element (component, composite, connect) into `g`; false if `e` is not one.
+  bool read_graph_element(const XMLElement* e, const std::string& file, GraphDef& g, std::map<std::string, int>& ids) {
+    const std::string_view name = e->Name();
+    const auto claim_id = [&](const std::string& id) {
+      if (!valid_id(id)) {
+        diags_.error(at(file, e), "invalid id '" + id + "': use letters, digits, '_' and '-' only");
+        return false;
+      }
+      if (auto it = ids.find(id); it != ids.end()) {
+        diags_.error(at(file, e), "duplicate id '" + id + "' (first used at line " + std::to_string(it->second) + ")");
+        return false;
+      }
+      ids[id] = e->GetLineNum();
+      return true;
+    };
+    if (name == "component") {
+      check_attributes(e, file, {"id", "type"});
+      auto id = required(e, file, "id");
+      auto type = required(e, file, "type");
+      auto params = params_of(e, file);
+      if (id && type && claim_id(*id)) g.components.push_back({*id, *type, std::move(params), at(file, e)});
+      return true;
+    }
+    if (name == "composite" || name == "behavior") {
+      check_attributes(e, file, {"id", "file"});
+      auto id = required(e, file, "id");
+      auto rel = required(e, file, "file");
+      auto params = params_of(e, file);
+      if (!id || !rel || !claim_id(*id)) return true;
+      const fs::path resolved = fs::path(file).parent_path() / *rel;
+      CompositeRef ref{*id, *rel, std::move(params), at(file, e), nullptr};
+      ref.def = composite_file(resolved.lexically_normal().string(), ref.where);
+      g.composites.push_back(std::move(ref));
+      return true;
+    }
+    if (name == "connect") {
+      check_attributes(e, file, {"from", "to", "delay"});
+      auto from = required(e, file, "from");
+      auto to = required(e, file, "to");
+      const auto where = at(file, e);
+      unsigned delay = 0;
+      if (const char* d = e->Attribute("delay")) {
+        const std::string_view s = d;
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), delay);
+        if (ec != std::errc() || end != s.data() + s.size() || delay > 1000) {
+          diags_.error(where, "delay must be a whole number of cycles from 0 to 1000, got '" + std::string(s) + "'");
+          delay = 0;
+        }
+      }
+      if (!from || !to) return true;
+      auto f = endpoint(*from, where, "from");
+      auto t = endpoint(*to, where, "to");
+      if (f && t) g.connections.push_back({*f, *t, delay, where});
+      return true;
+    }
+    return false;
+  }
+
+  void read_task(const XMLElement* root, const std::string& file, TaskDef& task) {
+    check_attributes(root, file, {"name", "doc"});
+    task.where = at(file, root);
+    task.name = root->Attribute("name") ? root->Attribute("name") : fs::path(file).stem().string();
+    std::map<std::string, int> ids;
+    const fs::path dir = fs::path(file).parent_path();
+    for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string_view n = e->Name();
+      if (read_graph_element(e, file, task, ids)) continue;
+      if (n == "plugins") {
+        check_attributes(e, file, {"path"});
+        if (auto p = required(e, file, "path")) task.plugin_paths.push_back((dir / *p).lexically_normal().string());
+      } else if (n == "clock") {
+        check_attributes(e, file, {"mode", "period", "source"});
+        task.clock_where = at(file, e);
+        const std::string mode = e->Attribute("mode") ? e->Attribute("mode") : "wall";
+        if (mode == "wall") task.clock = ClockMode::wall;
+        else if (mode == "free") task.clock = ClockMode::free;
+        else if (mode == "lockstep") task.clock = ClockMode::lockstep;
+        else diags_.error(task.clock_where, "unknown clock mode '" + mode + "'", hint_or_list(mode, {"wall", "free", "lockstep"}, "modes"));
+        if (e->Attribute("period") && (e->QueryDoubleAttribute("period", &task.period_s) != tinyxml2::XML_SUCCESS ||
+                                       !(task.period_s > 0 && task.period_s <= 3600)))
+          diags_.error(task.clock_where, "clock period must be a number of seconds in (0, 3600], got '" +
+                                             std::string(e->Attribute("period")) + "'");
+        if (const char* s = e->Attribute("source")) task.clock_source = s;
+        if (task.clock == ClockMode::lockstep && task.clock_source.empty())
+          diags_.error(task.clock_where, "a lockstep clock needs a 'source' attribute naming the component that provides simulated time");
+      } else if (n == "run") {
+        check_attributes(e, file, {"cycles", "duration"});
+        if (e->Attribute("cycles")) {
+          int64_t c = 0;
+          if (e->QueryInt64Attribute("cycles", &c) != tinyxml2::XML_SUCCESS || c < 0)
+            diags_.error(at(file, e), "cycles must be a whole number >= 0, got '" + std::string(e->Attribute("cycles")) + "'");
+          else task.cycles = static_cast<std::uint64_t>(c);
+        }
+        if (e->Attribute("duration")) {
+          double d = 0;
+          if (e->QueryDoubleAttribute("duration", &d) != tinyxml2::XML_SUCCESS || !(d > 0))
+            diags_.error(at(file, e), "duration must be a positive number of seconds, got '" + std::string(e->Attribute("duration")) + "'");
+          else task.duration_s = d;
+        }
+      } else if (n == "executor") {
+        check_attributes(e, file, {"threads", "on_error"});
+        if (e->Attribute("threads")) {
+          int t = 0;
+          if (e->QueryIntAttribute("threads", &t) != tinyxml2::XML_SUCCESS || t < 1 || t > 64)
+            diags_.error(at(file, e), "threads must be a whole number from 1 to 64, got '" + std::string(e->Attribute("threads")) + "'");
+          else task.threads = static_cast<unsigned>(t);
+        }
+        if (const char* p = e->Attribute("on_error")) {
+          const std::string_view s = p;
+          if (s == "continue") task.on_error = ErrorPolicy::continue_run;
+          else if (s == "stop") task.on_error = ErrorPolicy::stop_run;
+          else diags_.error(at(file, e), "on_error must be 'continue' or 'stop', got '" + std::string(s) + "'");
+        }
+      } else {
+        diags_.error(at(file, e), "unknown element <" + std::string(n) + "> in a task",
+                     hint_or_list(std::string(n), {"plugins", "clock", "run", "executor", "component", "composite", "connect"}, "elements"));
+      }
+    }
+  }
+
+  void read_composite(const XMLElement* root, const std::string& file, CompositeDef& def) {
+    check_attributes(root, file, {"name", "doc"});
+    def.name = root->Attribute("name") ? root->Attribute("name") : fs::path(file).stem().string();
+    def.doc = root->Attribute("doc") ? root->Attribute("doc") : "";
+    std::map<std::string, int> ids;
+    std::map<std::string, int> exported;
+    const auto claim_export = [&](const XMLElement* e, const std::string& kind, const std::string& n) {
+      auto key = kind + ":" + n;
+      if (auto it = exported.find(key); it != exported.end()) {
+        diags_.error(at(file, e), "composite " + kind + " '" + n + "' is declared twice (first at line " + std::to_string(it->second) + ")");
+        return false;
+      }
+      exported[key] = e->GetLineNum();
+      return true;
+    };
+    for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+      const std::string_view n = e->Name();
+      if (read_graph_element(e, file, def, ids)) continue;
+      const auto where = at(file, e);
+      const std::string doc = e->Attribute("doc") ? e->Attribute("doc") : "";
+      if (n == "input") {
+        check_attributes(e, file, {"name", "to", "doc"});
+        auto name = required(e, file, "name");
+        auto to = required(e, file, "to");
+        if (name && to && claim_export(e, "input", *name)) def.inputs.push_back({*name, endpoints(*to, where, "to"), doc, where});
+      } else if (n == "output") {
+        check_attributes(e, file, {"name", "from", "doc"});
+        auto name = required(e, file, "name");
+        auto from = required(e, file, "from");
+        if (!name || !from || !claim_export(e, "output", *name)) continue;
+        if (auto ep = endpoint(*from, where, "from")) def.outputs.push_back({*name, *ep, doc, where});
+      } else if (n == "param") {
+        check_attributes(e, file, {"name", "to", "default", "doc"});
+        auto name = required(e, file, "name");
+        auto to = required(e, file, "to");
+        if (!name || !to || !claim_export(e, "parameter", *name)) continue;
+        ExportedParam p{*name, endpoints(*to, where, "to"), std::nullopt, doc, where};
+        if (const char* d = e->Attribute("default")) p.default_value = d;
+        def.params.push_back(std::move(p));
+      } else {
+        diags_.error(where, "unknown element <" + std::string(n) + "> in a composite",
+                     hint_or_list(std::string(n), {"input", "output", "param", "component", "composite", "connect"}, "elements"));
+      }
+    }
+  }
+
+  Diagnostics& diags_;
+  std::vector<std::string> stack_;
+  std::map<std::string, std::shared_ptr<const CompositeDef>> cache_;
+};
+
+}  // namespace
+
+TaskDef load_task_text(const std::string& text, const std::string& path, Diagnostics& diags) {
+  Reader r(diags);
+  return r.task_from_text(text, path);
+}
+
+TaskDef load_task_file(const std::string& path, Diagnostics& diags) {
+  Reader r(diags);
+  std::string text;
+  if (!r.read_file(path, text)) {
+    diags.error({path, 0}, "cannot read task file: " + r.last_io_error_);
+    TaskDef t;
+    t.file = path;
+    return t;
+  }
+  return r.task_from_text(text, path);
+}
+
+std::shared_ptr<const CompositeDef> load_composite_file(const std::string& path, Diagnostics& diags) {
+  Reader r(diags);
+  return r.composite_file(path, {path, 0});
+}
+
+}  // namespace agarre
