@@ -1,1 +1,19 @@
+# Test suite (Catch2 2.x). Each folder owns its CMakeLists; all tests register with CTest.
+include(Catch)
 
+# Shared test support: Catch2 main and helpers to load tasks against the in-tree plugins.
+add_library(agarre_test_support STATIC support/catch_main.cpp support/test_support.cpp)
+target_include_directories(agarre_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(agarre_test_support PUBLIC agarre::framework Catch2::Catch2)
+target_compile_definitions(agarre_test_support PUBLIC
+  AGARRE_TEST_PLUGIN_DIR="${AGARRE_BUILD_PLUGIN_DIR}"
+  AGARRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AGARRE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+agarre_set_warnings(agarre_test_support)
+
+add_subdirectory(unit)
+foreach(dir xml fixtures contract integration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -77,7 +77,8 @@ class Component {
   virtual void step(const StepContext& ctx) = 0;
   virtual void stop() {}
   // Optional state hand-over for hot swap (e.g. a tracking window): bytes in a format the
-  // component documents. An empty vector means "no state".
+  // component documents. An empty vector means "no state". A replacement receives
+  // import_state() after its configure() and start(), before its first step.
   virtual std::vector<std::uint8_t> export_state() const { return {}; }
   virtual Status import_state(ByteReader& /*state*/) { return Status::success(); }
   // Non-null for a component that drives the clock in lock-step mode.

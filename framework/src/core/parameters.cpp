@@ -68,7 +68,11 @@ std::string format_value(const ParamValue& v) {
     std::string operator()(const std::string& s) const { return s; }
     std::string operator()(const std::vector<double>& l) const {
       std::string out;
-      for (std::size_t i = 0; i < l.size(); ++i) out += (i ? " " : "") + format_number(l[i]);
+      // Appends piecewise: `"literal" + std::string&&` trips g++ 12's -Wrestrict at -O3 (GCC PR105329).
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        if (i) out += ' ';
+        out += format_number(l[i]);
+      }
       return out;
     }
   };
@@ -83,7 +87,7 @@ std::string ParamSpec::constraint_text() const {
     return out + "}";
   }
   if (!min && !max) return out;
-  if (min && max) out = "[" + format_number(*min) + ", " + format_number(*max) + "]";
+  if (min && max) out = std::string("[") + format_number(*min) + ", " + format_number(*max) + "]";  // see format_value
   else if (min) out = ">= " + format_number(*min);
   else out = "<= " + format_number(*max);
   if (!unit.empty()) out += " " + unit;

@@ -15,6 +15,11 @@ std::string Diagnostic::str() const {
 }
 
 void Diagnostics::error(SourceLocation where, std::string message, std::string hint) {
+  // One mistake met again (a composite used twice, an export resolved once per use) is one error.
+  for (const auto& d : items_)
+    if (d.severity == Severity::error && d.where.line == where.line && d.message == message && d.hint == hint &&
+        d.where.file == where.file)
+      return;
   items_.push_back({Severity::error, std::move(where), std::move(message), std::move(hint)});
   ++errors_;
 }
@@ -36,19 +41,24 @@ void Diagnostics::append(const Diagnostics& other) {
   }
 }
 
+// Optimal-string-alignment distance: Levenshtein plus adjacent transpositions ("gian" ->
+// "gain" is one edit), case-insensitive. Written here because it is twenty lines and no
+// Debian-packaged library we already use offers it.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  const auto same = [](char x, char y) {
+    return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+  };
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (same(a[i - 1], b[j - 1]) ? 0 : 1)});
+      if (i > 1 && j > 1 && same(a[i - 1], b[j - 2]) && same(a[i - 2], b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
-    std::swap(prev, cur);
   }
-  return prev[b.size()];
+  return d[a.size()][b.size()];
 }
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {

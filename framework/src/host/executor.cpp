@@ -137,15 +137,6 @@ std::optional<std::string> Executor::replace(std::size_t node, ComponentHandle r
   if (node >= task_.nodes().size()) return "no such component";
   if (!replacement) return "no replacement given";
   if (auto err = task_.prepare_replacement(node, *replacement)) return err;
-  const auto state = task_.nodes()[node].component->export_state();
-  if (!state.empty()) {
-    ByteReader r(state.data(), state.size());
-    try {
-      if (auto st = replacement->import_state(r); !st) return "the replacement refused the state hand-over: " + st.message;
-    } catch (const std::exception& e) {
-      return std::string("the replacement failed to import the state: ") + e.what();
-    }
-  }
   if (started_) {
     Status st;
     try {
@@ -154,6 +145,21 @@ std::optional<std::string> Executor::replace(std::size_t node, ComponentHandle r
       st = Status::refuse(std::string("threw: ") + e.what());
     }
     if (!st) return "the replacement did not start: " + st.message;
+  }
+  // State arrives after start(), which may reset it, and before the first step.
+  const auto state = task_.nodes()[node].component->export_state();
+  if (!state.empty()) {
+    ByteReader r(state.data(), state.size());
+    Status st;
+    try {
+      st = replacement->import_state(r);
+    } catch (const std::exception& e) {
+      st = Status::refuse(e.what());
+    }
+    if (!st) {
+      if (started_) replacement->stop();
+      return "the replacement refused the state hand-over: " + st.message;
+    }
   }
   ComponentHandle old = task_.commit_replacement(node, std::move(replacement));
   if (started_) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <set>
 #include <variant>
 
 namespace agarre {
@@ -19,6 +20,7 @@ struct Scope {
     std::size_t flat_index = 0;  // into FlatGraph::composites
   };
   std::map<std::string, Child> composites;
+  std::set<std::string> unreadable;  // composites whose file the loader could not read
   std::vector<std::string> ids() const {
     std::vector<std::string> out;
     for (const auto& [k, v] : nodes) out.push_back(k);
@@ -44,7 +46,10 @@ class Flattener {
       g_.nodes.push_back({prefix + c.id, c.type, c.params, c.where});
     }
     for (const auto& ref : graph.composites) {
-      if (!ref.def) continue;  // the loader reported why
+      if (!ref.def) {  // the loader reported why; connections to it are not errors again
+        scope->unreadable.insert(ref.id);
+        continue;
+      }
       Scope::Child child;
       child.ref = &ref;
       child.scope = expand(*ref.def, ref.def->file, prefix + ref.id + "/", depth + 1, ref.def.get());
@@ -62,7 +67,11 @@ class Flattener {
     for (const auto& c : graph.connections) {
       auto src = resolve_output(*scope, c.from, c.where);
       auto dsts = resolve_inputs(*scope, c.to, c.where);
-      if (!src) continue;
+      if (!src) {
+        // Reported already; these inputs must not be reported as unconnected as well.
+        g_.orphan_inputs.insert(g_.orphan_inputs.end(), dsts.begin(), dsts.end());
+        continue;
+      }
       for (const auto& d : dsts) g_.edges.push_back({src->first, src->second, d.first, d.second, c.delay, c.where});
     }
     return scope;
@@ -88,7 +97,7 @@ class Flattener {
             } else {
               targets.insert(targets.end(), ip->second.begin(), ip->second.end());
             }
-          } else {
+          } else if (!child.scope->unreadable.count(t.component)) {
             diags_.error(p.where, "parameter '" + p.name + "' maps to unknown component '" + t.component + "'",
                          did_you_mean(t.component, child.scope->ids()));
           }
@@ -148,7 +157,7 @@ class Flattener {
                    hint(ep.port, names_of(def.outputs), "outputs"));
       return std::nullopt;
     }
-    unknown_component(scope, ep, where);
+    if (!scope.unreadable.count(ep.component)) unknown_component(scope, ep, where);
     return std::nullopt;
   }
 
@@ -169,7 +178,7 @@ class Flattener {
                    hint(ep.port, names_of(def.inputs), "inputs"));
       return {};
     }
-    unknown_component(scope, ep, where);
+    if (!scope.unreadable.count(ep.component)) unknown_component(scope, ep, where);
     return {};
   }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <queue>
+#include <set>
 
 #include "agarre/host/xml_loader.hpp"
 
@@ -29,6 +30,30 @@ std::string port_hint(const std::string& word, const std::vector<std::string>& n
 TypeTag output_type(const OutputBase& o) {
   if (o.is_dynamic()) return static_cast<const DynamicOutput&>(o).declared_type();
   return o.type();
+}
+
+// A composite parameter mapped to a parameter its component does not have is a mistake in
+// the composite file: reported there, once, whether or not a value is set. The values given
+// for it are dropped so that they are not reported again at each use.
+void check_parameter_mappings(FlatGraph& g, const PluginHost& host, Diagnostics& diags) {
+  for (const auto& fc : g.composites) {
+    for (const auto& p : fc.def->params) {
+      for (const auto& t : p.targets) {
+        const auto node = g.find_node(fc.path + "/" + t.component);
+        if (node == g.nodes.size()) continue;  // an inner composite's parameter, or reported by flatten
+        const ComponentType* type = host.find(g.nodes[node].type);
+        if (!type) continue;  // reported when instantiated
+        std::vector<std::string> names;
+        for (const auto& spec : type->manifest.parameters) names.push_back(spec.name);
+        if (std::find(names.begin(), names.end(), t.port) != names.end()) continue;
+        diags.error(p.where, "composite parameter '" + p.name + "' maps to '" + t.str() + "', but " + type->type_name +
+                                 " has no parameter '" + t.port + "'",
+                    port_hint(t.port, names, "parameters"));
+        auto& ps = g.nodes[node].params;
+        ps.erase(std::remove_if(ps.begin(), ps.end(), [&](const ParamAssignment& a) { return a.name == t.port; }), ps.end());
+      }
+    }
+  }
 }
 
 // Instantiates a node, sets its parameters and configures it; false on any error.
@@ -107,6 +132,7 @@ std::unique_ptr<Task> Task::build(const TaskDef& def, PluginHost& host, const st
                                   Diagnostics& diags) {
   FlatGraph g = flatten(def, diags);
   apply_overrides(g, overrides, diags);
+  check_parameter_mappings(g, host, diags);
   std::unique_ptr<Task> task(new Task());
   task->settings_ = TaskSettings{def.name, def.clock, def.period_s, 0, def.cycles, def.duration_s, def.threads, def.on_error};
   task->nodes_.resize(g.nodes.size());
@@ -114,9 +140,9 @@ std::unique_ptr<Task> Task::build(const TaskDef& def, PluginHost& host, const st
   for (std::size_t i = 0; i < g.nodes.size(); ++i) all_made &= instantiate(g.nodes[i], host, task->nodes_[i], diags);
   task->edges_ = std::move(g.edges);
   // Wire what exists even when some nodes failed, to report connection errors as well.
-  const bool wired = task->wire(diags);
+  const bool wired = task->wire(diags, g.orphan_inputs);
   const bool scheduled = task->schedule(diags);
-  if (def.clock == ClockMode::lockstep) {
+  if (def.clock == ClockMode::lockstep && !def.clock_source.empty()) {  // no source: the loader said so
     const auto idx = task->find(def.clock_source);
     if (idx == task->nodes_.size()) {
       std::vector<std::string> paths;
@@ -145,9 +171,13 @@ std::unique_ptr<Task> Task::assemble(std::vector<TaskNode> nodes, std::vector<Fl
   return task;
 }
 
-bool Task::wire(Diagnostics& diags) {
+bool Task::wire(Diagnostics& diags, const std::vector<std::pair<std::size_t, std::string>>& orphan_inputs) {
   bool ok = true;
   std::vector<std::vector<const FlatEdge*>> into(nodes_.size());
+  // Inputs some connection names: when that connection is wrong it is reported itself, and
+  // "not connected" would only repeat it.
+  std::set<std::pair<std::size_t, std::string>> named(orphan_inputs.begin(), orphan_inputs.end());
+  for (const auto& e : edges_) named.emplace(e.to, e.to_port);
   for (const auto& e : edges_) {
     auto& src = nodes_[e.from];
     auto& dst = nodes_[e.to];
@@ -205,7 +235,7 @@ bool Task::wire(Diagnostics& diags) {
   for (auto& n : nodes_) {
     if (!n.component) continue;
     for (const auto& in : n.component->inputs()) {
-      if (in->required() && !in->connected()) {
+      if (in->required() && !in->connected() && !named.count({static_cast<std::size_t>(&n - nodes_.data()), in->name()})) {
         diags.error(n.where, "required input '" + in->name() + "' of " + describe(n) + " is not connected",
                     "connect it with <connect from=\"...\" to=\"" + n.path + "." + in->name() + "\"/>");
         ok = false;
@@ -217,19 +247,22 @@ bool Task::wire(Diagnostics& diags) {
 
 bool Task::schedule(Diagnostics& diags) {
   const std::size_t n = nodes_.size();
-  std::vector<std::vector<std::size_t>> succ(n);
-  std::vector<std::size_t> indegree(n, 0);
-  for (const auto& e : edges_) {
-    if (e.delay > 0 || e.from == e.to) continue;
-    succ[e.from].push_back(e.to);
-    ++indegree[e.to];
-  }
+  bool ok = true;
   for (const auto& e : edges_)
     if (e.delay == 0 && e.from == e.to) {
       diags.error(e.where, "component '" + nodes_[e.from].path + "' feeds itself without a delay",
                   "add delay=\"1\" to make it a feedback connection");
-      return false;
+      ok = false;
     }
+  // The undelayed edges between different nodes; self-loops are reported above.
+  const auto orders = [](const FlatEdge& e) { return e.delay == 0 && e.from != e.to; };
+  std::vector<std::vector<std::size_t>> succ(n);
+  std::vector<std::size_t> indegree(n, 0);
+  for (const auto& e : edges_) {
+    if (!orders(e)) continue;
+    succ[e.from].push_back(e.to);
+    ++indegree[e.to];
+  }
   // Kahn's algorithm with a min-heap on declaration index: deterministic order.
   std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> ready;
   std::vector<std::size_t> level(n, 0);
@@ -246,41 +279,62 @@ bool Task::schedule(Diagnostics& diags) {
     }
   }
   if (order_.size() != n) {
-    // Name one cycle: walk remaining nodes along undelayed edges until a node repeats.
-    std::vector<bool> done(n, false);
-    for (auto i : order_) done[i] = true;
-    std::size_t start = 0;
-    while (done[start]) ++start;
-    std::vector<const FlatEdge*> path;
-    std::vector<int> seen(n, -1);
-    std::size_t cur = start;
-    while (seen[cur] < 0) {
-      seen[cur] = static_cast<int>(path.size());
-      for (const auto& e : edges_) {
-        if (e.delay == 0 && e.from == cur && !done[e.to]) {
-          path.push_back(&e);
-          cur = e.to;
-          break;
-        }
-      }
-    }
-    std::string cycle_text;
-    std::vector<std::string> lines;
-    for (std::size_t k = static_cast<std::size_t>(seen[cur]); k < path.size(); ++k) {
-      cycle_text += nodes_[path[k]->from].path + "." + path[k]->from_port + " -> ";
-      lines.push_back(path[k]->where.str());
-    }
-    cycle_text += nodes_[cur].path;
-    diags.error(path.empty() ? nodes_[start].where : path[static_cast<std::size_t>(seen[cur])]->where,
-                "cycle without delay: " + cycle_text + " (connections at " + join(lines) + ")",
-                "mark one connection of the loop with delay=\"1\"");
+    report_cycles(diags);
     return false;
   }
+  if (!ok) return false;
   std::size_t max_level = 0;
   for (auto l : level) max_level = std::max(max_level, l);
   levels_.assign(n ? max_level + 1 : 0, {});
   for (auto i : order_) levels_[level[i]].push_back(i);
   return true;
+}
+
+// Names every cycle without delay once. Nodes that only sit downstream of a cycle are
+// peeled off first, so that each node left has a predecessor left, and walking back along
+// predecessors must close a loop.
+void Task::report_cycles(Diagnostics& diags) const {
+  const std::size_t n = nodes_.size();
+  const auto orders = [](const FlatEdge& e) { return e.delay == 0 && e.from != e.to; };
+  std::vector<bool> gone(n, false);
+  const auto peel = [&] {
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (gone[i]) continue;
+        const bool fed = std::any_of(edges_.begin(), edges_.end(), [&](const FlatEdge& e) { return orders(e) && e.to == i && !gone[e.from]; });
+        if (!fed) gone[i] = changed = true;
+      }
+    }
+  };
+  for (peel();; peel()) {
+    const auto start = static_cast<std::size_t>(std::find(gone.begin(), gone.end(), false) - gone.begin());
+    if (start == n) return;
+    std::vector<const FlatEdge*> back;  // edges walked backwards
+    std::vector<int> seen(n, -1);
+    std::size_t cur = start;
+    while (seen[cur] < 0) {
+      seen[cur] = static_cast<int>(back.size());
+      const auto e = std::find_if(edges_.begin(), edges_.end(), [&](const FlatEdge& x) { return orders(x) && x.to == cur && !gone[x.from]; });
+      back.push_back(&*e);
+      cur = e->from;
+    }
+    // back[seen[cur]..] leads from cur backwards to cur: reverse it into the flow direction,
+    // then start at the node declared first so that the text does not depend on the walk.
+    std::vector<const FlatEdge*> loop(back.rbegin(), back.rend() - seen[cur]);
+    std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end(), [](const FlatEdge* a, const FlatEdge* b) { return a->from < b->from; }),
+                loop.end());
+    std::string text;
+    std::vector<std::string> lines;
+    for (const FlatEdge* e : loop) {
+      text += nodes_[e->from].path + "." + e->from_port + " -> ";
+      lines.push_back(e->where.str());
+      gone[e->from] = true;
+    }
+    text += nodes_[loop.front()->from].path;
+    diags.error(loop.front()->where, "cycle without delay: " + text + " (connections at " + join(lines) + ")",
+                "mark one connection of the loop with delay=\"1\"");
+  }
 }
 
 std::optional<std::string> Task::prepare_replacement(std::size_t index, Component& replacement) const {

@@ -32,7 +32,7 @@ class Reader {
                    root_hint(root->Name(), "task"));
       return task;
     }
-    stack_.push_back(canonical(path));
+    stack_.push_back({canonical(path), path});
     read_task(root, path, task);
     stack_.pop_back();
     return task;
@@ -40,8 +40,12 @@ class Reader {
 
   std::shared_ptr<const CompositeDef> composite_file(const std::string& path, const SourceLocation& included_at) {
     const std::string key = canonical(path);
-    if (std::find(stack_.begin(), stack_.end(), key) != stack_.end()) {
-      diags_.error(included_at, "composite file '" + path + "' includes itself (through " + join(stack_, " -> ") + ")");
+    const auto first = std::find_if(stack_.begin(), stack_.end(), [&](const Including& f) { return f.key == key; });
+    if (first != stack_.end()) {
+      std::vector<std::string> chain;
+      for (auto it = first; it != stack_.end(); ++it) chain.push_back(it->shown);
+      chain.push_back(path);
+      diags_.error(included_at, "composite file '" + path + "' includes itself (" + join(chain, " -> ") + ")");
       return nullptr;
     }
     if (auto it = cache_.find(key); it != cache_.end()) return it->second;
@@ -62,7 +66,7 @@ class Reader {
     auto def = std::make_shared<CompositeDef>();
     def->file = path;
     def->where = at(path, root);
-    stack_.push_back(key);
+    stack_.push_back({key, path});
     read_composite(root, path, *def);
     stack_.pop_back();
     cache_[key] = def;
@@ -70,12 +74,17 @@ class Reader {
   }
 
   bool read_file(const std::string& path, std::string& out) {
-    std::ifstream in(path, std::ios::binary);
     std::error_code ec;
     if (fs::is_directory(path, ec)) {
       last_io_error_ = "it is a directory";
       return false;
     }
+    // A device or a pipe (/dev/zero, /dev/stdin) would block or never end.
+    if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
+      last_io_error_ = "it is not a regular file";
+      return false;
+    }
+    std::ifstream in(path, std::ios::binary);
     if (!in) {
       last_io_error_ = fs::exists(path, ec) ? "permission denied" : "no such file";
       return false;
@@ -98,16 +107,48 @@ class Reader {
     return did_you_mean(got, {want}).empty() ? "" : "did you mean <" + std::string(want) + ">?";
   }
 
+  // tinyxml2's error text is "Error=XML_ERROR_... ErrorID=n (0x..) Line number=n: XMLElement
+  // name=x", which does not say what is wrong; this says it in words.
+  static std::string parse_error_text(const tinyxml2::XMLDocument& doc) {
+    using namespace tinyxml2;
+    std::string element;
+    if (const char* s = doc.ErrorStr()) {
+      const std::string_view text = s;
+      constexpr std::string_view key = "XMLElement name=";
+      if (auto p = text.find(key); p != std::string_view::npos) element = "<" + std::string(text.substr(p + key.size())) + ">";
+    }
+    const std::string in = element.empty() ? "" : " in " + element;
+    switch (doc.ErrorID()) {
+      case XML_ERROR_MISMATCHED_ELEMENT:
+        return (element.empty() ? "an element" : element) + " is not closed, or is closed by another element's end tag";
+      case XML_ERROR_PARSING_ATTRIBUTE:
+        return "bad attribute" + in + ": write each attribute once, as name=\"value\"";
+      case XML_ERROR_PARSING_ELEMENT: return "cannot read an element" + in + " (write a '<' in text as &lt;)";
+      case XML_ERROR_PARSING_TEXT: return "cannot read the text" + in;
+      case XML_ERROR_PARSING_CDATA: return "a CDATA section is not closed with ]]>";
+      case XML_ERROR_PARSING_COMMENT: return "a comment is not closed with -->";
+      case XML_ERROR_PARSING_DECLARATION: return "bad <?...?> declaration";
+      case XML_ERROR_PARSING_UNKNOWN: return "a <!...> construct is not closed";
+      case XML_ERROR_ELEMENT_DEPTH: return "elements are nested too deeply";
+      default: return std::string("cannot parse the document (") + doc.ErrorName() + ")";
+    }
+  }
+
   const XMLElement* parse(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& path) {
     if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-      std::string what = doc.ErrorStr() ? doc.ErrorStr() : "malformed XML";
-      // tinyxml2 prefixes "Error=XML_ERROR_... ErrorID=n (0x..) Line number=n: "; keep its reason only.
-      if (auto p = what.find(": "); p != std::string::npos && what.rfind("Error=", 0) == 0) what = what.substr(p + 2);
-      diags_.error({path, doc.ErrorLineNum()}, "malformed XML: " + what);
+      if (doc.ErrorID() == tinyxml2::XML_ERROR_EMPTY_DOCUMENT) diags_.error({path, 0}, "the file is empty");
+      else diags_.error({path, doc.ErrorLineNum()}, "malformed XML: " + parse_error_text(doc));
       return nullptr;
     }
     const XMLElement* root = doc.RootElement();
-    if (!root) diags_.error({path, 1}, "the file has no root element");
+    if (!root) {
+      diags_.error({path, 1}, "the file has no root element");
+      return nullptr;
+    }
+    // tinyxml2 accepts several top-level elements; everything after the first would be ignored.
+    if (const XMLElement* extra = root->NextSiblingElement())
+      diags_.error(at(path, extra), "a second root element <" + std::string(extra->Name()) + ">: everything must be inside <" +
+                                        root->Name() + "> (line " + std::to_string(root->GetLineNum()) + ")");
     return root;
   }
 
@@ -248,10 +289,18 @@ class Reader {
     task.where = at(file, root);
     task.name = root->Attribute("name") ? root->Attribute("name") : fs::path(file).stem().string();
     std::map<std::string, int> ids;
+    std::map<std::string, int> settings_seen;  // <clock>, <run>, <executor>: line of each
     const fs::path dir = fs::path(file).parent_path();
     for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string_view n = e->Name();
       if (read_graph_element(e, file, task, ids)) continue;
+      if (n == "clock" || n == "run" || n == "executor") {
+        // A second one would silently replace the first.
+        if (auto [it, fresh] = settings_seen.emplace(std::string(n), e->GetLineNum()); !fresh) {
+          diags_.error(at(file, e), "<" + std::string(n) + "> is given twice (first at line " + std::to_string(it->second) + ")");
+          continue;
+        }
+      }
       if (n == "plugins") {
         check_attributes(e, file, {"path"});
         if (auto p = required(e, file, "path")) task.plugin_paths.push_back((dir / *p).lexically_normal().string());
@@ -352,7 +401,11 @@ class Reader {
   }
 
   Diagnostics& diags_;
-  std::vector<std::string> stack_;
+  struct Including {
+    std::string key;    // canonical path, to recognise a file however it is named
+    std::string shown;  // as named in messages
+  };
+  std::vector<Including> stack_;
   std::map<std::string, std::shared_ptr<const CompositeDef>> cache_;
 };
 

@@ -40,6 +40,9 @@ struct FlatGraph {
   std::vector<FlatNode> nodes;
   std::vector<FlatEdge> edges;
   std::vector<FlatComposite> composites;
+  // Inputs named by a connection whose source was not found (already reported), so that
+  // they are not reported as unconnected too.
+  std::vector<std::pair<std::size_t, std::string>> orphan_inputs;
   std::size_t find_node(std::string_view path) const;  // nodes.size() when absent
 };
 

@@ -59,8 +59,9 @@ class Task {
 
  private:
   Task() = default;
-  bool wire(Diagnostics& diags);
+  bool wire(Diagnostics& diags, const std::vector<std::pair<std::size_t, std::string>>& orphan_inputs = {});
   bool schedule(Diagnostics& diags);
+  void report_cycles(Diagnostics& diags) const;
 
   std::vector<TaskNode> nodes_;
   std::vector<FlatEdge> edges_;

@@ -1,0 +1,44 @@
+#include "test_support.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+namespace agarre::test {
+namespace fs = std::filesystem;
+
+std::string plugin_dir() { return AGARRE_TEST_PLUGIN_DIR; }
+std::string source_dir() { return AGARRE_SOURCE_DIR; }
+
+std::string scratch_dir(const std::string& name) {
+  const fs::path p = fs::path(AGARRE_TEST_BINARY_DIR) / "scratch" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+Loaded load_text(const std::string& xml, const std::string& path, const std::vector<ParamOverride>& overrides) {
+  Loaded l;
+  l.host = std::make_unique<PluginHost>();
+  l.host->add_search_path(plugin_dir());
+  TaskDef def = load_task_text(xml, path, l.diags);
+  for (const auto& p : def.plugin_paths) l.host->add_search_path(p);
+  l.host->discover(l.diags);
+  l.task = Task::build(def, *l.host, overrides, l.diags);
+  return l;
+}
+
+Loaded load_file(const std::string& path, const std::vector<ParamOverride>& overrides) {
+  Loaded l;
+  l.host = std::make_unique<PluginHost>();
+  l.host->add_search_path(plugin_dir());
+  l.task = Task::from_file(path, *l.host, overrides, l.diags);
+  return l;
+}
+
+std::string write_file(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+}  // namespace agarre::test

@@ -1,0 +1,12 @@
+add_executable(agarre_unit_tests
+  parameters_test.cpp
+  ports_test.cpp
+  component_test.cpp
+  executor_test.cpp
+  composite_test.cpp
+  recording_test.cpp
+)
+target_link_libraries(agarre_unit_tests PRIVATE agarre_test_support)
+agarre_set_warnings(agarre_unit_tests)
+add_dependencies(agarre_unit_tests agarre_demo agarre_core)
+catch_discover_tests(agarre_unit_tests TEST_PREFIX "unit: ")
