@@ -51,3 +51,9 @@ endif()
 install(DIRECTORY behaviors/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/behaviors)
 install(DIRECTORY tasks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/tasks)
 include(AgarreInstall)
+
+# `cmake --build <dir> --target plugin-reference` regenerates docs/plugin-reference.md.
+add_custom_target(plugin-reference
+  COMMAND $<TARGET_FILE:agarre> describe --markdown -o ${PROJECT_SOURCE_DIR}/docs/plugin-reference.md
+  DEPENDS agarre agarre_demo agarre_core
+  COMMENT "Generating docs/plugin-reference.md from the in-tree plugins")

@@ -4,6 +4,7 @@ add_library(agarre_framework SHARED
   src/core/parameters.cpp
   src/core/interface.cpp
   src/core/component.cpp
+  src/core/log.cpp
   src/host/diagnostics.cpp
   src/host/plugin_host.cpp
   src/host/xml_loader.cpp
@@ -25,7 +26,7 @@ target_compile_features(agarre_framework PUBLIC cxx_std_20)
 target_compile_definitions(agarre_framework PRIVATE BOOST_DLL_USE_STD_FS)
 target_link_libraries(agarre_framework
   PUBLIC Boost::headers opencv_core Threads::Threads
-  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json spdlog::spdlog ${CMAKE_DL_LIBS})
 agarre_set_warnings(agarre_framework)
 
 add_executable(agarre
@@ -44,3 +45,10 @@ install(TARGETS agarre_framework EXPORT agarreTargets
 install(TARGETS agarre RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/agarre DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/agarre/config.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/agarre)
+
+# The plugin contract test kit is installed for out-of-tree plugin authors, so it is built
+# whenever Catch2 is available, tests or not.
+find_package(Catch2 2 QUIET)
+if(Catch2_FOUND)
+  add_subdirectory(contract)
+endif()

@@ -5,8 +5,10 @@ add_executable(agarre_unit_tests
   executor_test.cpp
   composite_test.cpp
   recording_test.cpp
+  cli_test.cpp
 )
-target_link_libraries(agarre_unit_tests PRIVATE agarre_test_support)
+target_link_libraries(agarre_unit_tests PRIVATE agarre_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(agarre_unit_tests PRIVATE AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
 agarre_set_warnings(agarre_unit_tests)
-add_dependencies(agarre_unit_tests agarre_demo agarre_core)
+add_dependencies(agarre_unit_tests agarre agarre_demo agarre_core)
 catch_discover_tests(agarre_unit_tests TEST_PREFIX "unit: ")

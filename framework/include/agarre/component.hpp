@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "agarre/interface.hpp"
+#include "agarre/log.hpp"
 #include "agarre/ports.hpp"
 #include "agarre/signals.hpp"
 #include "agarre/types/basic.hpp"
@@ -96,7 +97,11 @@ class Component {
   std::optional<ParamError> set_parameter(std::string_view name, const ParamValue& value);
   ParamValue parameter(std::string_view name) const;
 
+  // Path of this instance in its task ("approach/law"); empty outside a task.
+  const std::string& path() const { return path_; }
+
   // ---- executor side ----
+  void set_path(std::string p) { path_ = std::move(p); }
   void begin_cycle(const Stamp& s) {
     now_ = s;
     for (auto& o : outputs_) o->clear();
@@ -121,6 +126,8 @@ class Component {
   // type, double, std::string or std::vector<double>.
   template <class T>
   ParamSpec& declare_parameter(std::string name, T& target, T default_value, std::string doc);
+  // Host log, prefixed with this component's path.
+  void log(LogLevel level, std::string_view message) const { log_message(level, path_, message); }
 
  private:
   struct BoundParam {
@@ -146,6 +153,7 @@ class Component {
   ParamSpec& add_parameter(ParamSpec spec, std::function<void(const ParamValue&)> assign);
 
   Stamp now_{};
+  std::string path_;
   std::vector<std::unique_ptr<InputBase>> inputs_;
   std::vector<std::unique_ptr<OutputBase>> outputs_;
   std::vector<BoundParam> params_;

@@ -77,6 +77,7 @@ bool instantiate(const FlatNode& fn, PluginHost& host, TaskNode& out, Diagnostic
     diags.error(fn.where, describe(out) + ": " + error);
     return false;
   }
+  out.component->set_path(fn.path);
   bool ok = true;
   for (const auto& p : fn.params) {
     const ParamSpec* spec = out.component->find_parameter(p.name);
@@ -163,6 +164,8 @@ std::unique_ptr<Task> Task::assemble(std::vector<TaskNode> nodes, std::vector<Fl
                                      Diagnostics& diags) {
   std::unique_ptr<Task> task(new Task());
   task->nodes_ = std::move(nodes);
+  for (auto& n : task->nodes_)
+    if (n.component) n.component->set_path(n.path);
   task->edges_ = std::move(edges);
   task->settings_ = std::move(settings);
   const bool wired = task->wire(diags);
@@ -340,6 +343,7 @@ void Task::report_cycles(Diagnostics& diags) const {
 std::optional<std::string> Task::prepare_replacement(std::size_t index, Component& replacement) const {
   if (index >= nodes_.size()) return "no component at index " + std::to_string(index);
   const Component& old = *nodes_[index].component;
+  replacement.set_path(nodes_[index].path);
   const auto diffs = interface_differences(old.interface_info(), replacement.interface_info(), false);
   std::vector<std::string> port_diffs;
   for (const auto& d : diffs)

@@ -1,0 +1,104 @@
+// The `agarre` command line: subcommands, messages and exit codes (docs/cli.md).
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+
+#include "test_support.hpp"
+
+using namespace agarre::test;
+
+namespace {
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result agarre_cli(const std::string& args) {
+  const std::string cmd = std::string("AGARRE_PLUGIN_PATH= '") + AGARRE_CLI_PATH + "' " + args + " 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  REQUIRE(p);
+  std::array<char, 4096> buf{};
+  while (std::size_t n = std::fread(buf.data(), 1, buf.size(), p)) r.output.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("agarre validate accepts the demo task and exits 0", "[cli]") {
+  const auto r = agarre_cli("validate " + source_dir() + "/tasks/demo.xml");
+  INFO(r.output);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Catch::Contains("valid (13 components, 11 connections"));
+}
+
+TEST_CASE("agarre validate reports every error with file:line and exits 3", "[cli]") {
+  const auto dir = scratch_dir("cli_invalid");
+  const auto task = write_file(dir + "/bad.xml", R"(<task name="bad">
+  <component id="src" type="demo.rampp"/>
+  <component id="g" type="demo.gain"><param name="gian" value="2"/></component>
+  <connect from="src.value" to="g.in"/>
+</task>)");
+  const auto r = agarre_cli("validate " + task);
+  INFO(r.output);
+  CHECK(r.code == 3);
+  CHECK_THAT(r.output, Catch::Contains(task + ":2: error: unknown component type 'demo.rampp' for component 'src' (did you mean 'demo.ramp'?)"));
+  CHECK_THAT(r.output, Catch::Contains(task + ":3: error: unknown parameter 'gian' for component 'g' (demo.gain) (did you mean 'gain'?)"));
+  CHECK_THAT(r.output, Catch::Contains("2 error(s); the task was not run"));
+}
+
+TEST_CASE("agarre run runs a task, overrides parameters and writes a report", "[cli]") {
+  const auto dir = scratch_dir("cli_run");
+  const auto r = agarre_cli("run -q " + source_dir() + "/tasks/demo.xml --cycles 30 --clock free --set console.every=10 --report " +
+                            dir + "/report.json");
+  INFO(r.output);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Catch::Contains("cycle     20"));
+  CHECK_THAT(r.output, Catch::Contains("stopped after 30 cycles (cycles)"));
+  std::ifstream in(dir + "/report.json");
+  const auto j = nlohmann::json::parse(in);
+  CHECK(j["cycles"] == 30);
+  CHECK(j["stop_reason"] == "cycles");
+  CHECK(j["task"] == "demo");
+}
+
+TEST_CASE("usage errors exit 2, unknown types for describe exit 4", "[cli]") {
+  CHECK(agarre_cli("").code == 2);
+  CHECK(agarre_cli("frobnicate").code == 2);
+  CHECK(agarre_cli("run").code == 2);
+  CHECK(agarre_cli("run " + source_dir() + "/tasks/demo.xml --set nodot").code == 2);
+  const auto r = agarre_cli("describe demo.gian");
+  CHECK(r.code == 4);
+  CHECK_THAT(r.output, Catch::Contains("unknown component type 'demo.gian' (did you mean 'demo.gain'?)"));
+}
+
+TEST_CASE("plugins, describe and schema list what the plugins declare", "[cli]") {
+  const auto list = agarre_cli("plugins");
+  CHECK(list.code == 0);
+  CHECK_THAT(list.output, Catch::Contains("demo.lowpass"));
+  CHECK_THAT(list.output, Catch::Contains("core.replay"));
+  const auto d = agarre_cli("describe demo.lowpass");
+  CHECK(d.code == 0);
+  CHECK_THAT(d.output, Catch::Contains("alpha : double = 0.5  [0, 1]"));
+  CHECK_THAT(d.output, Catch::Contains("in -->|"));
+  const auto b = agarre_cli("describe " + source_dir() + "/behaviors/smooth_and_scale.xml");
+  CHECK(b.code == 0);
+  CHECK_THAT(b.output, Catch::Contains("alpha = 0.2 -> smooth.alpha"));
+  const auto x = agarre_cli("schema");
+  CHECK(x.code == 0);
+  CHECK_THAT(x.output, Catch::Contains("<xs:enumeration value=\"demo.gain\">"));
+}
+
+TEST_CASE("docs/plugin-reference.md is the output of describe --markdown", "[cli][docs]") {
+  const auto r = agarre_cli("describe --markdown");
+  REQUIRE(r.code == 0);
+  std::ifstream in(source_dir() + "/docs/plugin-reference.md");
+  const std::string committed((std::istreambuf_iterator<char>(in)), {});
+  INFO("regenerate with: agarre describe --markdown -o docs/plugin-reference.md");
+  CHECK(committed == r.output);
+}
