@@ -11,9 +11,11 @@ target_compile_definitions(agarre_test_support PUBLIC
   AGARRE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 agarre_set_warnings(agarre_test_support)
 
-add_subdirectory(unit)
-foreach(dir xml fixtures contract integration)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+# Every test folder with a CMakeLists.txt (unit, xml, fixtures, contract, alloc, vision_*, ...).
+file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+list(SORT test_dirs)
+foreach(dir ${test_dirs})
+  if(NOT dir STREQUAL "fuzz" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -101,4 +102,20 @@ TEST_CASE("docs/plugin-reference.md is the output of describe --markdown", "[cli
   const std::string committed((std::istreambuf_iterator<char>(in)), {});
   INFO("regenerate with: agarre describe --markdown -o docs/plugin-reference.md");
   CHECK(committed == r.output);
+}
+
+TEST_CASE("the generated XSD validates every task and behavior file of the tree", "[cli][schema]") {
+  const auto dir = scratch_dir("cli_schema");
+  REQUIRE(agarre_cli("schema -o " + dir + "/agarre.xsd").code == 0);
+  for (const char* folder : {"tasks", "behaviors"}) {
+    for (const auto& e : std::filesystem::directory_iterator(source_dir() + "/" + folder)) {
+      if (e.path().extension() != ".xml") continue;
+      const std::string cmd = "xmllint --noout --schema " + dir + "/agarre.xsd " + e.path().string() + " 2>&1";
+      INFO(cmd);
+      CHECK(std::system(cmd.c_str()) == 0);
+    }
+  }
+  // and it rejects a misspelt element, so an editor flags it
+  const auto bad = write_file(dir + "/bad.xml", "<task><componnt id=\"a\" type=\"demo.gain\"/></task>");
+  CHECK(std::system(("xmllint --noout --schema " + dir + "/agarre.xsd " + bad + " > /dev/null 2>&1").c_str()) != 0);
 }
