@@ -1,1 +1,21 @@
+# Benchmarks of issue 2 (Google Benchmark); results and commands in docs/benchmarks.md.
+# They load the in-tree plugins from the build tree's plugin folder.
+function(agarre_add_benchmark NAME)
+  add_executable(${NAME} ${ARGN})
+  target_link_libraries(${NAME} PRIVATE agarre::framework benchmark::benchmark)
+  target_compile_definitions(${NAME} PRIVATE AGARRE_BENCH_PLUGIN_DIR="${AGARRE_BUILD_PLUGIN_DIR}")
+  agarre_set_warnings(${NAME})
+  add_dependencies(${NAME} agarre_demo)
+endfunction()
 
+# The allocation counter replaces the global operator new: only in the executables that
+# report allocations. It is shared with the zero-allocation tests, so both count alike.
+set(alloc_dir ${PROJECT_SOURCE_DIR}/tests/alloc)
+
+agarre_add_benchmark(agarre_bench_executor executor_overhead_bench.cpp)
+agarre_add_benchmark(agarre_bench_image_chain image_chain_bench.cpp ${alloc_dir}/allocation_counter.cpp)
+target_include_directories(agarre_bench_image_chain PRIVATE ${alloc_dir})
+target_link_libraries(agarre_bench_image_chain PRIVATE opencv_core opencv_imgproc)
+agarre_add_benchmark(agarre_bench_parallel parallel_branches_bench.cpp ${alloc_dir}/allocation_counter.cpp)
+target_include_directories(agarre_bench_parallel PRIVATE ${alloc_dir})
+agarre_add_benchmark(agarre_bench_task_loading task_loading_bench.cpp)

@@ -23,7 +23,8 @@ target_include_directories(agarre_framework PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(agarre_framework PUBLIC cxx_std_20)
 # Boost.DLL on std::filesystem: no boost_filesystem link dependency (PLATFORM_NOTES).
-target_compile_definitions(agarre_framework PRIVATE BOOST_DLL_USE_STD_FS)
+target_compile_definitions(agarre_framework PRIVATE BOOST_DLL_USE_STD_FS
+  AGARRE_INSTALL_PLUGIN_DIR_ABS="${CMAKE_INSTALL_FULL_LIBDIR}/agarre/plugins")
 target_link_libraries(agarre_framework
   PUBLIC Boost::headers opencv_core Threads::Threads
   PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json spdlog::spdlog ${CMAKE_DL_LIBS})

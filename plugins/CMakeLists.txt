@@ -1,3 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(demo)
-add_subdirectory(vision)
+# The vision package (issue 3) is work in progress: built only on request until it is done.
+if(AGARRE_WITH_VISION)
+  add_subdirectory(vision)
+endif()

@@ -147,6 +147,7 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
     nlohmann::json j{{"task", s.name},          {"file", opts.task_file},         {"cycles", r.cycles},
                      {"task_time_s", r.time_s}, {"wall_time_s", wall},            {"stop_reason", r.stop_reason},
                      {"overruns", r.overruns},  {"median_cycle_s", r.median_compute_s}, {"max_cycle_s", r.max_compute_s}};
+    j["dropped_signals"] = r.dropped_signals;
     for (const auto& f : r.failures) j["failures"].push_back({{"component", f.component}, {"cycle", f.cycle}, {"what", f.what}});
     for (const auto& sig : r.signals)
       j["signals"].push_back({{"component", sig.component}, {"name", sig.name}, {"detail", sig.detail}, {"cycle", sig.cycle}, {"time_s", sig.time_s}});

@@ -1,10 +1,15 @@
-// Plays a .agrec recording back: one value per cycle, in order, with the recorded time
-// stamps; the output's type is the recorded one, fixed at configure time.
+// Plays a .agrec recording back with the recorded time stamps; the output's type is the
+// recorded one, fixed at configure time. Pacing: "cycle" gives one record per cycle (a
+// regression test replays exactly what was recorded, cycle by cycle); "time" gives, each
+// cycle, the newest record whose time stamp has been reached by the task clock, and
+// nothing when no new record is due (a slower sensor replayed into a faster task).
 //
 //         +---------------+
 //         |  core.replay  |--> out
 //         +---------------+
+#include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "agarre/host/recording.hpp"
 #include "agarre/plugin.hpp"
@@ -17,6 +22,8 @@ class Replay final : public Component {
     declare_parameter("file", file_, std::string(), "Recording file to play (.agrec)");
     declare_parameter("loop", loop_, false, "Start again at the end instead of staying absent");
     declare_parameter("done_at_end", done_at_end_, false, "Raise 'done' at the end of the recording");
+    declare_parameter("pace", pace_, std::string("cycle"), "One record per cycle, or by recorded time stamps")
+        .one_of({"cycle", "time"});
   }
   Status configure() override {
     if (file_.empty()) return Status::refuse("parameter 'file' is empty: name the .agrec file to play");
@@ -32,14 +39,23 @@ class Replay final : public Component {
   Status start() override {
     if (reader_) reader_->rewind();
     ended_ = false;
+    lookahead_.reset();
+    time_offset_s_ = first_time_s_ = last_time_s_ = records_ = 0;
     return Status::success();
   }
   void step(const StepContext& ctx) override {
     if (!reader_ || ended_) return;
-    auto v = reader_->next();
-    if (!v && loop_) {
-      reader_->rewind();
-      v = reader_->next();
+    std::optional<RecordedValue> v;
+    if (pace_ == "cycle") {
+      v = next_record();
+    } else {
+      // Consume every record due by now; keep the first one not yet due for later cycles.
+      if (!lookahead_) lookahead_ = next_record();
+      while (lookahead_ && lookahead_->time_s <= ctx.time_s() + 1e-9) {
+        v = std::move(lookahead_);
+        lookahead_ = next_record();
+      }
+      if (!v && lookahead_) return;  // nothing due yet
     }
     if (!v) {
       ended_ = true;
@@ -57,8 +73,28 @@ class Replay final : public Component {
 
  private:
   DynamicOutput& out_ = declare_dynamic_output("out", "The recorded values, with their recorded time stamps");
-  std::string file_;
+  // Next record, wrapping around when looping; in time pace a wrapped recording is
+  // shifted by its duration so that its stamps keep increasing.
+  std::optional<RecordedValue> next_record() {
+    auto v = reader_->next();
+    if (!v && loop_) {
+      reader_->rewind();
+      time_offset_s_ = last_time_s_ + (last_time_s_ - first_time_s_) / std::max<double>(1.0, records_ - 1.0);
+      v = reader_->next();
+    }
+    if (v) {
+      if (records_++ == 0) first_time_s_ = v->time_s;
+      v->time_s += time_offset_s_;
+      last_time_s_ = v->time_s;
+    }
+    return v;
+  }
+
+  std::string file_, pace_;
   bool loop_, done_at_end_;
+  std::optional<RecordedValue> lookahead_;
+  double time_offset_s_ = 0.0, first_time_s_ = 0.0, last_time_s_ = 0.0;
+  double records_ = 0;
   bool ended_ = false;
   std::unique_ptr<RecordingReader> reader_;
 };

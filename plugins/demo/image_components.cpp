@@ -25,7 +25,7 @@ class ImageSource final : public Component {
     Image& img = image_.write();
     img.camera = camera_;
     img.pixels.create(height_, width_, CV_8UC1);  // no-op after the first cycle
-    img.pixels.setTo(40);
+    img.pixels = cv::Scalar(40);  // not setTo(): it allocates a scratch buffer on every call
     const double a = speed_ * ctx.time_s();
     const cv::Point c(static_cast<int>(width_ / 2 + width_ / 4 * std::cos(a)), static_cast<int>(height_ / 2 + height_ / 4 * std::sin(a)));
     cv::circle(img.pixels, c, static_cast<int>(radius_), cv::Scalar(220), cv::FILLED);

@@ -1,6 +1,7 @@
 // Record a connection with core.recorder, replay it with core.replay, and the file format's errors.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 #include "agarre/host/recording.hpp"
@@ -68,8 +69,8 @@ TEST_CASE("replay into an input of another type is a type mismatch at load time"
     <connect from="src.out" to="inv.image"/>
   </task>)");
   CHECK_FALSE(l.task);
-  CHECK_THAT(l.errors(), Catch::Contains("type mismatch: output 'out' of component 'src' (core.replay) is double v1 (8 bytes), input "
-                                         "'image' of component 'inv' (demo.invert) is agarre.Image v1"));
+  CHECK_THAT(l.errors(), Catch::Contains("type mismatch: output 'out' of component 'src' (core.replay) is double, input "
+                                         "'image' of component 'inv' (demo.invert) is agarre.Image"));
 }
 
 TEST_CASE("bad recording files are refused with the file named", "[recording]") {
@@ -90,6 +91,11 @@ TEST_CASE("bad recording files are refused with the file named", "[recording]") 
   std::ofstream(dir + "/cut.agrec", std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 4);
   RecordingReader r(dir + "/cut.agrec");
   CHECK_THROWS_WITH(r.next(), "'" + dir + "/cut.agrec': truncated value at cycle 0");
+  // A file cut inside the next record's first field is not a clean end either.
+  std::ofstream(dir + "/cut2.agrec", std::ios::binary | std::ios::trunc) << bytes << std::string("\x01\x02\x03", 3);
+  RecordingReader r2(dir + "/cut2.agrec");
+  CHECK(r2.next());
+  CHECK_THROWS_WITH(r2.next(), "'" + dir + "/cut2.agrec': truncated record header at the end of the file");
 
   auto l = load_text(R"(<task name="t"><clock mode="free"/>
     <component id="src" type="core.replay"><param name="file" value=")" + dir + R"(/text.agrec"/></component>
@@ -99,4 +105,35 @@ TEST_CASE("bad recording files are refused with the file named", "[recording]") 
   CHECK_FALSE(l.task);
   CHECK_THAT(l.errors(), Catch::Contains("component 'src' (core.replay) refused its configuration: '" + dir +
                                          "/text.agrec' is not an agarre recording (bad magic bytes)"));
+}
+
+TEST_CASE("replay paced by time gives each record when the task clock reaches its stamp", "[recording]") {
+  const auto dir = scratch_dir("record_pace");
+  const std::string file = dir + "/slow.agrec";
+  {
+    RecordingWriter w(file, RecordingHeader{"double", 1, 8, "slow sensor"});
+    for (int k = 0; k < 4; ++k) {  // a 10 Hz sensor: stamps 0, 0.1, 0.2, 0.3
+      std::vector<std::uint8_t> bytes;
+      ByteWriter bw(bytes);
+      bw.put<double>(k * 1.0);
+      w.write(RecordedValue{static_cast<std::uint64_t>(k), k * 0.1, true, bytes});
+    }
+  }
+  for (const bool loop : {false, true}) {
+    auto l = load_text(R"(<task name="t"><clock mode="free" period="0.04"/>
+      <component id="src" type="core.replay"><param name="file" value=")" + file + R"("/>
+        <param name="pace" value="time"/><param name="loop" value=")" + (loop ? "true" : "false") + R"("/></component>
+      <component id="g" type="demo.gain"/>
+      <connect from="src.out" to="g.in"/>
+    </task>)");
+    // run_and_collect steps at t = 0, 0.05, 0.10, ...: a record is due every other cycle
+    const auto seen = run_and_collect(l, "g.out");
+    const double _ = -999.0;  // absent
+    if (loop) {  // the wrapped recording continues at 0.3 + 0.1 (its mean record interval)
+      CHECK(std::vector<double>(seen.begin(), seen.begin() + 11) == std::vector<double>{0, _, 1, _, 2, _, 3, _, 0, _, 1});
+    } else {
+      CHECK(std::vector<double>(seen.begin(), seen.begin() + 7) == std::vector<double>{0, _, 1, _, 2, _, 3});
+      CHECK(std::count(seen.begin() + 7, seen.end(), _) == 13);
+    }
+  }
 }

@@ -2,6 +2,7 @@
 // the DDS bridge. Port types opt in by giving PortTraits<T> serialize/deserialize.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -11,6 +12,9 @@
 #include <vector>
 
 namespace agarre {
+
+// Values are copied in the machine's byte order; the formats are specified little-endian.
+static_assert(std::endian::native == std::endian::little, "agarre's encodings assume a little-endian machine");
 
 class ByteWriter {
  public:

@@ -97,7 +97,14 @@ void Executor::step_cycle(double time_s) {
       if (level.size() == 1) {
         step_node(level[0], base);
       } else {
-        pool_->parallel_for(level.size(), [&](std::size_t k) { step_node(level[k], base); });
+        // The closure holds one pointer so that std::function keeps it in its small buffer:
+        // capturing this, level and base (24 bytes) allocated once per level per cycle.
+        const struct {
+          Executor* executor;
+          const std::vector<std::size_t>* level;
+          const StepContext* base;
+        } job{this, &level, &base};
+        pool_->parallel_for(level.size(), [&job](std::size_t k) { job.executor->step_node((*job.level)[k], *job.base); });
       }
     }
   } else {
@@ -124,7 +131,12 @@ void Executor::finish_cycle() {
     if (s.name == signal::failed && task_.settings().on_error == ErrorPolicy::stop_run)
       request_stop("failure in " + s.component + ": " + s.detail);
   }
-  all_signals_.insert(all_signals_.end(), cycle_signals_.begin(), cycle_signals_.end());
+  // A run keeps its first kMaxKeptSignals signals for the report; later ones are counted,
+  // so memory stays bounded however long the run.
+  for (const auto& sig : cycle_signals_) {
+    if (all_signals_.size() < kMaxKeptSignals) all_signals_.push_back(sig);
+    else ++dropped_signals_;
+  }
   ++cycle_;
 }
 
@@ -183,7 +195,10 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
   const auto period = std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(s.period_s));
+  // Cycle times of the last kTimingWindow cycles (a ring) for the median; max over all.
   std::vector<double> compute;
+  compute.reserve(kTimingWindow);
+  double max_compute = 0.0;
   const ClockSource* sim = s.clock == ClockMode::lockstep ? task_.nodes()[s.clock_source].component->clock_source() : nullptr;
   while (!stop_requested_.load()) {
     if (s.cycles && cycle_ >= *s.cycles) {
@@ -199,7 +214,9 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
     const auto cycle_no = cycle_;
     step_cycle(t);
     const double dt = std::chrono::duration<double>(clock::now() - begin).count();
-    compute.push_back(dt);
+    if (compute.size() < kTimingWindow) compute.push_back(dt);
+    else compute[cycle_no % kTimingWindow] = dt;
+    max_compute = std::max(max_compute, dt);
     CycleReport rep{cycle_no, t, dt, false};
     if (s.clock == ClockMode::wall) {
       const auto deadline = t0 + period * static_cast<clock::rep>(cycle_);
@@ -218,10 +235,11 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
   result.stop_reason = stop_reason_;
   result.failures = failures_;
   result.signals = all_signals_;
+  result.dropped_signals = dropped_signals_;
   if (!compute.empty()) {
-    std::sort(compute.begin(), compute.end());
+    std::nth_element(compute.begin(), compute.begin() + static_cast<std::ptrdiff_t>(compute.size() / 2), compute.end());
     result.median_compute_s = compute[compute.size() / 2];
-    result.max_compute_s = compute.back();
+    result.max_compute_s = max_compute;
   }
   return result;
 }

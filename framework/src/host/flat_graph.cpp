@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <set>
 #include <variant>
 
 namespace agarre {
 
 namespace {
+
+using PortRef = std::pair<std::size_t, std::string>;
 
 struct Scope {
   std::string prefix;
@@ -21,15 +24,17 @@ struct Scope {
   };
   std::map<std::string, Child> composites;
   std::set<std::string> unreadable;  // composites whose file the loader could not read
+  // A composite's exports, resolved once when it is expanded: exported name -> node ports.
+  std::map<std::string, std::vector<PortRef>> input_targets;
+  std::map<std::string, std::optional<PortRef>> output_sources;
   std::vector<std::string> ids() const {
     std::vector<std::string> out;
     for (const auto& [k, v] : nodes) out.push_back(k);
     for (const auto& [k, v] : composites) out.push_back(k);
+    std::sort(out.begin(), out.end());
     return out;
   }
 };
-
-using PortRef = std::pair<std::size_t, std::string>;
 
 class Flattener {
  public:
@@ -54,15 +59,21 @@ class Flattener {
       child.ref = &ref;
       child.scope = expand(*ref.def, ref.def->file, prefix + ref.id + "/", depth + 1, ref.def.get());
       child.flat_index = g_.composites.size();
-      g_.composites.push_back({prefix + ref.id, ref.def.get(), {}});
+      g_.composites.push_back({prefix + ref.id, ref.def.get(), {}, &ref, child.scope->input_targets});
       pending_.push_back({depth + 1, child.flat_index, &ref});
       scope->composites.emplace(ref.id, std::move(child));
     }
     // Exported ports and parameters are checked once per composite instance, here.
     if (def) {
-      for (const auto& in : def->inputs)
-        for (const auto& t : in.targets) resolve_inputs(*scope, t, in.where);
-      for (const auto& out : def->outputs) resolve_output(*scope, out.source, out.where);
+      for (const auto& in : def->inputs) {
+        auto& targets = scope->input_targets[in.name];
+        for (const auto& t : in.targets) {
+          auto more = resolve_inputs(*scope, t, in.where, "input '" + in.name + "' maps to");
+          targets.insert(targets.end(), more.begin(), more.end());
+        }
+      }
+      for (const auto& out : def->outputs)
+        scope->output_sources[out.name] = resolve_output(*scope, out.source, out.where, "output '" + out.name + "' maps to");
     }
     for (const auto& c : graph.connections) {
       auto src = resolve_output(*scope, c.from, c.where);
@@ -92,14 +103,14 @@ class Flattener {
             const auto& inner = g_.composites[ct->second.flat_index];
             auto ip = inner.param_targets.find(t.port);
             if (ip == inner.param_targets.end()) {
-              diags_.error(p.where, "composite '" + t.component + "' has no parameter '" + t.port + "'",
-                           did_you_mean(t.port, names_of(inner.def->params)));
+              diags_.error(p.where, "composite '" + t.component + "' (" + ct->second.ref->file + ") has no parameter '" + t.port + "'",
+                           hint(t.port, names_of(inner.def->params), "parameters"));
             } else {
               targets.insert(targets.end(), ip->second.begin(), ip->second.end());
             }
           } else if (!child.scope->unreadable.count(t.component)) {
             diags_.error(p.where, "parameter '" + p.name + "' maps to unknown component '" + t.component + "'",
-                         did_you_mean(t.component, child.scope->ids()));
+                         component_hint(*child.scope, t.component));
           }
         }
       }
@@ -147,46 +158,45 @@ class Flattener {
     for (const auto& [node, param] : fc.param_targets.at(name)) g_.nodes[node].params.push_back({param, value, where});
   }
 
-  std::optional<PortRef> resolve_output(Scope& scope, const Endpoint& ep, const SourceLocation& where) {
+  // `referrer` starts the message when ep.component is unknown ("connection names").
+  std::optional<PortRef> resolve_output(Scope& scope, const Endpoint& ep, const SourceLocation& where,
+                                        const std::string& referrer = "connection names") {
     if (auto it = scope.nodes.find(ep.component); it != scope.nodes.end()) return PortRef{it->second, ep.port};
     if (auto it = scope.composites.find(ep.component); it != scope.composites.end()) {
       const auto& def = *it->second.ref->def;
-      for (const auto& o : def.outputs)
-        if (o.name == ep.port) return resolve_output(*it->second.scope, o.source, o.where);
+      const auto& sources = it->second.scope->output_sources;
+      if (auto o = sources.find(ep.port); o != sources.end()) return o->second;  // errors were reported at expansion
       diags_.error(where, "composite '" + ep.component + "' (" + it->second.ref->file + ") has no output '" + ep.port + "'",
                    hint(ep.port, names_of(def.outputs), "outputs"));
       return std::nullopt;
     }
-    if (!scope.unreadable.count(ep.component)) unknown_component(scope, ep, where);
+    if (!scope.unreadable.count(ep.component)) unknown_component(scope, ep, where, referrer);
     return std::nullopt;
   }
 
-  std::vector<PortRef> resolve_inputs(Scope& scope, const Endpoint& ep, const SourceLocation& where) {
+  std::vector<PortRef> resolve_inputs(Scope& scope, const Endpoint& ep, const SourceLocation& where,
+                                      const std::string& referrer = "connection names") {
     if (auto it = scope.nodes.find(ep.component); it != scope.nodes.end()) return {PortRef{it->second, ep.port}};
     if (auto it = scope.composites.find(ep.component); it != scope.composites.end()) {
       const auto& def = *it->second.ref->def;
-      for (const auto& i : def.inputs) {
-        if (i.name != ep.port) continue;
-        std::vector<PortRef> out;
-        for (const auto& t : i.targets) {
-          auto more = resolve_inputs(*it->second.scope, t, i.where);
-          out.insert(out.end(), more.begin(), more.end());
-        }
-        return out;
-      }
+      const auto& targets = it->second.scope->input_targets;
+      if (auto i = targets.find(ep.port); i != targets.end()) return i->second;  // errors were reported at expansion
       diags_.error(where, "composite '" + ep.component + "' (" + it->second.ref->file + ") has no input '" + ep.port + "'",
                    hint(ep.port, names_of(def.inputs), "inputs"));
       return {};
     }
-    if (!scope.unreadable.count(ep.component)) unknown_component(scope, ep, where);
+    if (!scope.unreadable.count(ep.component)) unknown_component(scope, ep, where, referrer);
     return {};
   }
 
-  void unknown_component(const Scope& scope, const Endpoint& ep, const SourceLocation& where) {
+  void unknown_component(const Scope& scope, const Endpoint& ep, const SourceLocation& where, const std::string& referrer) {
+    diags_.error(where, referrer + " unknown component '" + ep.component + "'", component_hint(scope, ep.component));
+  }
+  static std::string component_hint(const Scope& scope, const std::string& word) {
     const auto ids = scope.ids();
-    auto h = did_you_mean(ep.component, ids);
+    auto h = did_you_mean(word, ids);
     if (h.empty()) h = ids.empty() ? "there are no components here" : "components here: " + join(ids);
-    diags_.error(where, "connection names unknown component '" + ep.component + "'", h);
+    return h;
   }
 
   FlatGraph& g_;
@@ -236,8 +246,10 @@ void apply_overrides(FlatGraph& g, const std::vector<ParamOverride>& overrides, 
       auto it = fc->param_targets.find(param);
       if (it == fc->param_targets.end()) {
         std::vector<std::string> names;
-        for (const auto& [k, v] : fc->param_targets) names.push_back(k);
-        diags.error(where, "composite '" + path + "' has no parameter '" + param + "'", did_you_mean(param, names));
+        for (const auto& p : fc->def->params) names.push_back(p.name);
+        auto hint = did_you_mean(param, names);
+        if (hint.empty()) hint = names.empty() ? "it has no parameters" : "parameters: " + join(names);
+        diags.error(where, "composite '" + path + "' has no parameter '" + param + "'", hint);
         continue;
       }
       for (const auto& [node, p] : it->second) g.nodes[node].params.push_back({p, o.value, where});

@@ -48,9 +48,12 @@ std::string explain_load_failure(const fs::path& file) {
     return "the dynamic loader refused it at first and accepted it on a second try";
   }
   const char* raw = dlerror();
-  const std::string text = raw ? raw : "unknown dynamic loader error";
+  std::string text = raw ? raw : "unknown dynamic loader error";
+  // dlerror() starts with the file's own path, which the caller's message names already.
+  if (const std::string own = file.string() + ": "; text.rfind(own, 0) == 0) text.erase(0, own.size());
   std::smatch m;
-  static const std::regex missing_dep(R"(^(?:.*?): ([^:]+): cannot open shared object file)");
+  // glibc names the missing dependency first: "libx.so: cannot open shared object file: ...".
+  static const std::regex missing_dep(R"(^(?:.*?: )?([^:]+): cannot open shared object file)");
   static const std::regex undefined(R"(undefined symbol: (\S+))");
   if (std::regex_search(text, m, missing_dep) && m[1] != file.string())
     return "missing dependency '" + m[1].str() +
@@ -108,7 +111,10 @@ void PluginHost::discover(Diagnostics& diags) {
     for (const auto& f : files) {
       const bool known = std::any_of(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == f; });
       if (known) continue;
-      if (auto why = load_library(f)) diags.warning({f.string(), 0}, "plugin library not loaded: " + *why);
+      // A partly loaded library is loaded: its good types are usable.
+      if (auto why = load_library(f))
+        diags.warning({f.string(), 0}, why->rfind("partly loaded: ", 0) == 0 ? "plugin library " + *why
+                                                                              : "plugin library not loaded: " + *why);
     }
   }
 }

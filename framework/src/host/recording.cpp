@@ -85,7 +85,10 @@ RecordingReader::RecordingReader(const std::string& path) : path_(path) {
 
 std::optional<RecordedValue> RecordingReader::next() {
   RecordedValue v;
-  if (!get(in_, v.cycle)) return std::nullopt;  // clean end of file
+  if (!get(in_, v.cycle)) {
+    if (in_.gcount() == 0) return std::nullopt;  // clean end of file
+    throw std::runtime_error("'" + path_ + "': truncated record header at the end of the file");
+  }
   std::uint8_t present = 0;
   std::uint32_t n = 0;
   if (!get(in_, v.time_s) || !get(in_, present) || !get(in_, n) || n > kMaxValue)

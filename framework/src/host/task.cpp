@@ -32,6 +32,22 @@ TypeTag output_type(const OutputBase& o) {
   return o.type();
 }
 
+// The outermost composite that exports input `port` of node `node`, and the exported name.
+std::optional<std::pair<const FlatComposite*, std::string>> outermost_export(const FlatGraph* flat, std::size_t node,
+                                                                             const std::string& port) {
+  if (!flat) return std::nullopt;
+  std::optional<std::pair<const FlatComposite*, std::string>> best;
+  for (const auto& fc : flat->composites) {
+    if (best && best->first->path.size() <= fc.path.size()) continue;
+    for (const auto& [name, targets] : fc.input_targets)
+      if (std::find(targets.begin(), targets.end(), std::pair<std::size_t, std::string>(node, port)) != targets.end()) {
+        best.emplace(&fc, name);
+        break;
+      }
+  }
+  return best;
+}
+
 // A composite parameter mapped to a parameter its component does not have is a mistake in
 // the composite file: reported there, once, whether or not a value is set. The values given
 // for it are dropped so that they are not reported again at each use.
@@ -46,7 +62,7 @@ void check_parameter_mappings(FlatGraph& g, const PluginHost& host, Diagnostics&
         std::vector<std::string> names;
         for (const auto& spec : type->manifest.parameters) names.push_back(spec.name);
         if (std::find(names.begin(), names.end(), t.port) != names.end()) continue;
-        diags.error(p.where, "composite parameter '" + p.name + "' maps to '" + t.str() + "', but " + type->type_name +
+        diags.error(p.where, "parameter '" + p.name + "' maps to '" + t.str() + "', but " + type->type_name +
                                  " has no parameter '" + t.port + "'",
                     port_hint(t.port, names, "parameters"));
         auto& ps = g.nodes[node].params;
@@ -141,7 +157,7 @@ std::unique_ptr<Task> Task::build(const TaskDef& def, PluginHost& host, const st
   for (std::size_t i = 0; i < g.nodes.size(); ++i) all_made &= instantiate(g.nodes[i], host, task->nodes_[i], diags);
   task->edges_ = std::move(g.edges);
   // Wire what exists even when some nodes failed, to report connection errors as well.
-  const bool wired = task->wire(diags, g.orphan_inputs);
+  const bool wired = task->wire(diags, &g);
   const bool scheduled = task->schedule(diags);
   if (def.clock == ClockMode::lockstep && !def.clock_source.empty()) {  // no source: the loader said so
     const auto idx = task->find(def.clock_source);
@@ -174,12 +190,13 @@ std::unique_ptr<Task> Task::assemble(std::vector<TaskNode> nodes, std::vector<Fl
   return task;
 }
 
-bool Task::wire(Diagnostics& diags, const std::vector<std::pair<std::size_t, std::string>>& orphan_inputs) {
+bool Task::wire(Diagnostics& diags, const FlatGraph* flat) {
   bool ok = true;
   std::vector<std::vector<const FlatEdge*>> into(nodes_.size());
   // Inputs some connection names: when that connection is wrong it is reported itself, and
   // "not connected" would only repeat it.
-  std::set<std::pair<std::size_t, std::string>> named(orphan_inputs.begin(), orphan_inputs.end());
+  std::set<std::pair<std::size_t, std::string>> named;
+  if (flat) named.insert(flat->orphan_inputs.begin(), flat->orphan_inputs.end());
   for (const auto& e : edges_) named.emplace(e.to, e.to_port);
   for (const auto& e : edges_) {
     auto& src = nodes_[e.from];
@@ -213,8 +230,11 @@ bool Task::wire(Diagnostics& diags, const std::vector<std::pair<std::size_t, std
       continue;
     }
     if (!in->type().is_any() && !(from_type == in->type())) {
-      diags.error(e.where, "type mismatch: output '" + e.from_port + "' of " + describe(src) + " is " + from_type.str() +
-                               ", input '" + e.to_port + "' of " + describe(dst) + " is " + in->type().str());
+      // Version and size only matter when the names agree (two builds of one type).
+      const bool same_name = from_type.name == in->type().name;
+      const auto shown = [&](const TypeTag& t) { return same_name ? t.str() : std::string(t.name); };
+      diags.error(e.where, "type mismatch: output '" + e.from_port + "' of " + describe(src) + " is " + shown(from_type) +
+                               ", input '" + e.to_port + "' of " + describe(dst) + " is " + shown(in->type()));
       ok = false;
       continue;
     }
@@ -235,14 +255,23 @@ bool Task::wire(Diagnostics& diags, const std::vector<std::pair<std::size_t, std
     }
     in->bind(out->slot(), e.delay);
   }
-  for (auto& n : nodes_) {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const auto& n = nodes_[i];
     if (!n.component) continue;
     for (const auto& in : n.component->inputs()) {
-      if (in->required() && !in->connected() && !named.count({static_cast<std::size_t>(&n - nodes_.data()), in->name()})) {
-        diags.error(n.where, "required input '" + in->name() + "' of " + describe(n) + " is not connected",
-                    "connect it with <connect from=\"...\" to=\"" + n.path + "." + in->name() + "\"/>");
-        ok = false;
+      if (!in->required() || in->connected() || named.count({i, in->name()})) continue;
+      ok = false;
+      // An input a composite exports is the composite's input to connect, where it is used.
+      if (const auto exported = outermost_export(flat, i, in->name())) {
+        const FlatComposite& fc = *exported->first;
+        diags.error(fc.ref->where, "required input '" + exported->second + "' of composite '" + fc.path + "' (" + fc.ref->file + ") is not connected",
+                    "connect it with <connect from=\"...\" to=\"" + fc.ref->id + "." + exported->second + "\"/>");
+        continue;
       }
+      // Connections are written with the id local to the file that declares the component.
+      const std::string local = n.path.substr(n.path.rfind('/') + 1);
+      diags.error(n.where, "required input '" + in->name() + "' of " + describe(n) + " is not connected",
+                  "connect it with <connect from=\"...\" to=\"" + local + "." + in->name() + "\"/>");
     }
   }
   return ok;
@@ -295,19 +324,31 @@ bool Task::schedule(Diagnostics& diags) {
 
 // Names every cycle without delay once. Nodes that only sit downstream of a cycle are
 // peeled off first, so that each node left has a predecessor left, and walking back along
-// predecessors must close a loop.
+// predecessors must close a loop. Linear in nodes and edges apart from the walks.
 void Task::report_cycles(Diagnostics& diags) const {
   const std::size_t n = nodes_.size();
-  const auto orders = [](const FlatEdge& e) { return e.delay == 0 && e.from != e.to; };
+  std::vector<std::vector<const FlatEdge*>> preds(n);
+  std::vector<std::vector<std::size_t>> succ(n);
+  for (const auto& e : edges_) {
+    if (e.delay > 0 || e.from == e.to) continue;
+    preds[e.to].push_back(&e);
+    succ[e.from].push_back(e.to);
+  }
   std::vector<bool> gone(n, false);
+  std::vector<std::size_t> live_preds(n);
+  std::vector<std::size_t> unfed;
+  for (std::size_t i = 0; i < n; ++i)
+    if ((live_preds[i] = preds[i].size()) == 0) unfed.push_back(i);
+  const auto remove = [&](std::size_t i) {
+    gone[i] = true;
+    for (auto s : succ[i])
+      if (!gone[s] && --live_preds[s] == 0) unfed.push_back(s);
+  };
   const auto peel = [&] {
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (gone[i]) continue;
-        const bool fed = std::any_of(edges_.begin(), edges_.end(), [&](const FlatEdge& e) { return orders(e) && e.to == i && !gone[e.from]; });
-        if (!fed) gone[i] = changed = true;
-      }
+    while (!unfed.empty()) {
+      const auto i = unfed.back();
+      unfed.pop_back();
+      if (!gone[i]) remove(i);
     }
   };
   for (peel();; peel()) {
@@ -318,8 +359,8 @@ void Task::report_cycles(Diagnostics& diags) const {
     std::size_t cur = start;
     while (seen[cur] < 0) {
       seen[cur] = static_cast<int>(back.size());
-      const auto e = std::find_if(edges_.begin(), edges_.end(), [&](const FlatEdge& x) { return orders(x) && x.to == cur && !gone[x.from]; });
-      back.push_back(&*e);
+      const auto e = *std::find_if(preds[cur].begin(), preds[cur].end(), [&](const FlatEdge* x) { return !gone[x->from]; });
+      back.push_back(e);
       cur = e->from;
     }
     // back[seen[cur]..] leads from cur backwards to cur: reverse it into the flow direction,
@@ -332,11 +373,11 @@ void Task::report_cycles(Diagnostics& diags) const {
     for (const FlatEdge* e : loop) {
       text += nodes_[e->from].path + "." + e->from_port + " -> ";
       lines.push_back(e->where.str());
-      gone[e->from] = true;
     }
     text += nodes_[loop.front()->from].path;
     diags.error(loop.front()->where, "cycle without delay: " + text + " (connections at " + join(lines) + ")",
                 "mark one connection of the loop with delay=\"1\"");
+    for (const FlatEdge* e : loop) remove(e->from);
   }
 }
 

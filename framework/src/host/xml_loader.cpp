@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -84,6 +85,12 @@ class Reader {
       last_io_error_ = "it is not a regular file";
       return false;
     }
+    // Task files are small; a huge one is not a task (and /proc/kcore would never end).
+    constexpr std::uintmax_t max_bytes = 16u << 20;
+    if (const auto size = fs::file_size(path, ec); !ec && size > max_bytes) {
+      last_io_error_ = "it is larger than 16 MiB";
+      return false;
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
       last_io_error_ = fs::exists(path, ec) ? "permission denied" : "no such file";
@@ -123,13 +130,15 @@ class Reader {
         return (element.empty() ? "an element" : element) + " is not closed, or is closed by another element's end tag";
       case XML_ERROR_PARSING_ATTRIBUTE:
         return "bad attribute" + in + ": write each attribute once, as name=\"value\"";
-      case XML_ERROR_PARSING_ELEMENT: return "cannot read an element" + in + " (write a '<' in text as &lt;)";
+      case XML_ERROR_PARSING_ELEMENT: return "cannot read an element" + in + " (a '<' in text is written &lt;)";
+      case XML_ERROR_PARSING:
+        return "cannot read the markup here (a '<' in text is written &lt;; element names start with a letter)";
       case XML_ERROR_PARSING_TEXT: return "cannot read the text" + in;
-      case XML_ERROR_PARSING_CDATA: return "a CDATA section is not closed with ]]>";
-      case XML_ERROR_PARSING_COMMENT: return "a comment is not closed with -->";
+      case XML_ERROR_PARSING_CDATA: return "a CDATA section is not closed";
+      case XML_ERROR_PARSING_COMMENT: return "a comment is not closed";
       case XML_ERROR_PARSING_DECLARATION: return "bad <?...?> declaration";
       case XML_ERROR_PARSING_UNKNOWN: return "a <!...> construct is not closed";
-      case XML_ERROR_ELEMENT_DEPTH: return "elements are nested too deeply";
+      case XML_ELEMENT_DEPTH_EXCEEDED: return "elements are nested more than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) + " deep";
       default: return std::string("cannot parse the document (") + doc.ErrorName() + ")";
     }
   }
@@ -147,8 +156,8 @@ class Reader {
     }
     // tinyxml2 accepts several top-level elements; everything after the first would be ignored.
     if (const XMLElement* extra = root->NextSiblingElement())
-      diags_.error(at(path, extra), "a second root element <" + std::string(extra->Name()) + ">: everything must be inside <" +
-                                        root->Name() + "> (line " + std::to_string(root->GetLineNum()) + ")");
+      diags_.error(at(path, extra), "a second root element <" + std::string(extra->Name()) + ">: a file has one, here <" +
+                                        root->Name() + "> at line " + std::to_string(root->GetLineNum()));
     return root;
   }
 
@@ -174,6 +183,21 @@ class Reader {
       return std::nullopt;
     }
     return std::string(v);
+  }
+
+  // tinyxml2's Query*Attribute reads with sscanf: "20ms" would be 20 and "1.5" would be 1.
+  // Here the whole text must be the number.
+  static std::optional<double> number(std::string_view text) {
+    double v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+  }
+  static std::optional<std::int64_t> whole_number(std::string_view text) {
+    std::int64_t v = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+    return v;
   }
 
   static bool valid_id(std::string_view id) {
@@ -312,34 +336,28 @@ class Reader {
         else if (mode == "free") task.clock = ClockMode::free;
         else if (mode == "lockstep") task.clock = ClockMode::lockstep;
         else diags_.error(task.clock_where, "unknown clock mode '" + mode + "'", hint_or_list(mode, {"wall", "free", "lockstep"}, "modes"));
-        if (e->Attribute("period") && (e->QueryDoubleAttribute("period", &task.period_s) != tinyxml2::XML_SUCCESS ||
-                                       !(task.period_s > 0 && task.period_s <= 3600)))
-          diags_.error(task.clock_where, "clock period must be a number of seconds in (0, 3600], got '" +
-                                             std::string(e->Attribute("period")) + "'");
+        if (const char* p = e->Attribute("period")) {
+          if (const auto v = number(p); v && *v > 0 && *v <= 3600) task.period_s = *v;
+          else diags_.error(task.clock_where, "clock period must be a number of seconds in (0, 3600], got '" + std::string(p) + "'");
+        }
         if (const char* s = e->Attribute("source")) task.clock_source = s;
         if (task.clock == ClockMode::lockstep && task.clock_source.empty())
           diags_.error(task.clock_where, "a lockstep clock needs a 'source' attribute naming the component that provides simulated time");
       } else if (n == "run") {
         check_attributes(e, file, {"cycles", "duration"});
-        if (e->Attribute("cycles")) {
-          int64_t c = 0;
-          if (e->QueryInt64Attribute("cycles", &c) != tinyxml2::XML_SUCCESS || c < 0)
-            diags_.error(at(file, e), "cycles must be a whole number >= 0, got '" + std::string(e->Attribute("cycles")) + "'");
-          else task.cycles = static_cast<std::uint64_t>(c);
+        if (const char* c = e->Attribute("cycles")) {
+          if (const auto v = whole_number(c); v && *v >= 0) task.cycles = static_cast<std::uint64_t>(*v);
+          else diags_.error(at(file, e), "cycles must be a whole number >= 0, got '" + std::string(c) + "'");
         }
-        if (e->Attribute("duration")) {
-          double d = 0;
-          if (e->QueryDoubleAttribute("duration", &d) != tinyxml2::XML_SUCCESS || !(d > 0))
-            diags_.error(at(file, e), "duration must be a positive number of seconds, got '" + std::string(e->Attribute("duration")) + "'");
-          else task.duration_s = d;
+        if (const char* d = e->Attribute("duration")) {
+          if (const auto v = number(d); v && *v > 0) task.duration_s = *v;
+          else diags_.error(at(file, e), "duration must be a positive number of seconds, got '" + std::string(d) + "'");
         }
       } else if (n == "executor") {
         check_attributes(e, file, {"threads", "on_error"});
-        if (e->Attribute("threads")) {
-          int t = 0;
-          if (e->QueryIntAttribute("threads", &t) != tinyxml2::XML_SUCCESS || t < 1 || t > 64)
-            diags_.error(at(file, e), "threads must be a whole number from 1 to 64, got '" + std::string(e->Attribute("threads")) + "'");
-          else task.threads = static_cast<unsigned>(t);
+        if (const char* t = e->Attribute("threads")) {
+          if (const auto v = whole_number(t); v && *v >= 1 && *v <= 64) task.threads = static_cast<unsigned>(*v);
+          else diags_.error(at(file, e), "threads must be a whole number from 1 to 64, got '" + std::string(t) + "'");
         }
         if (const char* p = e->Attribute("on_error")) {
           const std::string_view s = p;

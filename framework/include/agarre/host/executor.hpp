@@ -33,9 +33,11 @@ struct RunResult {
   double time_s = 0.0;          // task clock at the end
   std::string stop_reason;      // "cycles", "duration", "done signal from x", "interrupted", "failure in x"
   std::vector<StepFailure> failures;
-  std::vector<Signal> signals;  // everything raised, in cycle then execution order
+  std::vector<Signal> signals;  // raised signals in cycle then execution order (the first
+                                // Executor::kMaxKeptSignals of them)
+  std::uint64_t dropped_signals = 0;  // signals beyond that limit, counted only
   std::uint64_t overruns = 0;
-  double median_compute_s = 0.0;
+  double median_compute_s = 0.0;  // over the last Executor::kTimingWindow cycles
   double max_compute_s = 0.0;
   bool ok() const { return failures.empty(); }
 };
@@ -44,6 +46,9 @@ class ThreadPool;
 
 class Executor {
  public:
+  static constexpr std::size_t kMaxKeptSignals = 100000;
+  static constexpr std::size_t kTimingWindow = 4096;
+
   explicit Executor(Task& task);
   ~Executor();
   Executor(const Executor&) = delete;
@@ -81,6 +86,7 @@ class Executor {
   bool started_ = false;
   std::vector<Signal> cycle_signals_;
   std::vector<Signal> all_signals_;
+  std::uint64_t dropped_signals_ = 0;
   std::vector<StepFailure> failures_;
   std::vector<std::uint64_t> failure_counts_;
   std::mutex failure_mutex_;

@@ -34,6 +34,9 @@ struct FlatComposite {
   const CompositeDef* def = nullptr;
   // exported parameter -> the node parameters it sets
   std::map<std::string, std::vector<std::pair<std::size_t, std::string>>> param_targets;
+  const CompositeRef* ref = nullptr;  // the element that includes it (file as written, line)
+  // exported input -> the node inputs it feeds
+  std::map<std::string, std::vector<std::pair<std::size_t, std::string>>> input_targets;
 };
 
 struct FlatGraph {

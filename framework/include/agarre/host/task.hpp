@@ -59,7 +59,8 @@ class Task {
 
  private:
   Task() = default;
-  bool wire(Diagnostics& diags, const std::vector<std::pair<std::size_t, std::string>>& orphan_inputs = {});
+  // `flat`, when the task comes from XML, lets errors name composites and connections as written.
+  bool wire(Diagnostics& diags, const FlatGraph* flat = nullptr);
   bool schedule(Diagnostics& diags);
   void report_cycles(Diagnostics& diags) const;
 

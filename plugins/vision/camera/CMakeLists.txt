@@ -1,0 +1,46 @@
+# Stereo head and calibration model (thesis §4.1): intrinsics, stereo head, camera configuration,
+# projection and reconstruction, and readers for OpenCV, ROS and agarre calibration files.
+# A plain library: no framework dependency.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+
+add_library(agarre_vision_camera STATIC
+  src/rigid_transform.cpp
+  src/intrinsics.cpp
+  src/camera_configuration.cpp
+  src/stereo_head.cpp
+  src/stereo_calibration.cpp
+  src/projection.cpp
+  src/reconstruction.cpp
+  src/calibration_read.cpp
+  src/number_format.cpp
+  src/diagnostic_sink.cpp
+  src/calibration_checks.cpp
+  src/filestorage_fields.cpp
+  src/calibration_io_opencv.cpp
+  src/calibration_io_ros.cpp
+  src/calibration_io_xml.cpp
+  src/xml_errors.cpp
+)
+add_library(agarre::vision_camera ALIAS agarre_vision_camera)
+target_include_directories(agarre_vision_camera
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(agarre_vision_camera
+  PUBLIC Eigen3::Eigen
+  PRIVATE opencv_core tinyxml2::tinyxml2)
+set_target_properties(agarre_vision_camera PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+# Linked into plugins, which are built with -fno-gnu-unique so that dlclose() unmaps them
+# (PLATFORM_NOTES, Boost.DLL); this library must not bring STB_GNU_UNIQUE symbols back in.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(agarre_vision_camera PRIVATE -fno-gnu-unique)
+endif()
+agarre_set_warnings(agarre_vision_camera)
+
+# The calibration of the simulated stereo head, for tasks and the simulator.
+set(AGARRE_SIM_STEREO_HEAD_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/data/sim_stereo_head.xml
+    CACHE INTERNAL "Calibration file of the simulated stereo head")
+install(FILES data/sim_stereo_head.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/calibration)

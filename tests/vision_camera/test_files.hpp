@@ -1,0 +1,23 @@
+// Paths of the sample calibration files and a scratch folder for files the tests write.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace agarre::vision::test {
+
+inline std::string data_file(const std::string& name) { return std::string(VISION_CAMERA_TEST_DATA_DIR) + "/" + name; }
+
+inline std::string sim_calibration_file() { return VISION_CAMERA_SIM_CALIBRATION; }
+
+// Writes `text` to a file of that name in the scratch folder; returns its path.
+inline std::string scratch_file(const std::string& name, const std::string& text) {
+  const std::filesystem::path dir = VISION_CAMERA_SCRATCH_DIR;
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path p = dir / name;
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
+  return p.string();
+}
+
+}  // namespace agarre::vision::test
