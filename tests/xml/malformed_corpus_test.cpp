@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <deque>
 #include <filesystem>
-#include <map>
+#include <iterator>
 
 #include "case_file.hpp"
 #include "test_support.hpp"
