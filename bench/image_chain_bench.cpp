@@ -11,6 +11,7 @@
 #include "agarre/host/task.hpp"
 #include "agarre/host/xml_loader.hpp"
 #include "allocation_counter.hpp"
+#include "bench_task.hpp"
 #include "image_chain.hpp"
 
 namespace {
@@ -22,16 +23,12 @@ constexpr int kWarmUpCycles = 10;
 
 void BM_ExecutorImageChain(benchmark::State& state) {
   alloc::count_mat_allocations();
-  PluginHost host;
-  Diagnostics diags;
-  host.add_search_path(AGARRE_BENCH_PLUGIN_DIR);
-  const TaskDef def = load_task_text(alloc::image_chains_xml(1, kFilters, 1), "image_chain.xml", diags);
-  host.discover(diags);
-  auto task = Task::build(def, host, {}, diags);
-  if (!task) {
-    state.SkipWithError(("image chain did not load: " + diags.str()).c_str());
+  auto loaded = bench::load_task(alloc::image_chains_xml(1, kFilters, 1), "image_chain.xml");
+  if (!loaded.task) {
+    state.SkipWithError(("image chain did not load: " + loaded.diags.str()).c_str());
     return;
   }
+  auto& task = loaded.task;
   Executor ex(*task);
   if (!ex.start()) {
     state.SkipWithError("the image chain did not start");
