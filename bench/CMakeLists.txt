@@ -19,3 +19,8 @@ target_link_libraries(agarre_bench_image_chain PRIVATE opencv_core opencv_imgpro
 agarre_add_benchmark(agarre_bench_parallel parallel_branches_bench.cpp ${alloc_dir}/allocation_counter.cpp)
 target_include_directories(agarre_bench_parallel PRIVATE ${alloc_dir})
 agarre_add_benchmark(agarre_bench_task_loading task_loading_bench.cpp)
+
+# The vision package's benchmarks (primary perception, active sensing, the stereo pair).
+if(AGARRE_WITH_VISION)
+  add_subdirectory(vision)
+endif()

@@ -22,6 +22,19 @@ function(agarre_add_plugin NAME)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${NAME} PRIVATE -fno-gnu-unique)
   endif()
+  # Export only the two symbols the host looks up. Hidden visibility does not hide the
+  # instantiations of templates of namespace std (libstdc++ declares it with default
+  # visibility), nor the symbols of static libraries linked in; a library loaded later that
+  # binds one of them and is itself never unloaded pins the plugin in memory (libgdal,
+  # loaded by OpenCV's imgcodecs, binds the plugin's copy of __gnu_cxx::__to_xstring).
+  if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    set(exports ${CMAKE_BINARY_DIR}/agarre_plugin_exports.map)
+    if(NOT EXISTS ${exports})
+      file(WRITE ${exports} "{\n  global: agarre_plugin_abi; agarre_plugin_entry;\n  local: *;\n};\n")
+    endif()
+    target_link_options(${NAME} PRIVATE -Wl,--version-script=${exports})
+    set_property(TARGET ${NAME} APPEND PROPERTY LINK_DEPENDS ${exports})
+  endif()
   if(COMMAND agarre_set_warnings)
     agarre_set_warnings(${NAME})
   endif()

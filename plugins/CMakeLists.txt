@@ -1,6 +1,11 @@
 add_subdirectory(core)
 add_subdirectory(demo)
-# The vision package (issue 3) is work in progress: built only on request until it is done.
+# The vision package needs more of OpenCV (videoio, highgui) than the framework; it can be
+# left out with -DAGARRE_WITH_VISION=OFF on a machine without them.
 if(AGARRE_WITH_VISION)
   add_subdirectory(vision)
+endif()
+# The grasp package (issue 4) is work in progress: built only on request until it is done.
+if(AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
+  add_subdirectory(grasp)
 endif()

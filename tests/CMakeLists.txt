@@ -11,11 +11,17 @@ target_compile_definitions(agarre_test_support PUBLIC
   AGARRE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 agarre_set_warnings(agarre_test_support)
 
+set(AGARRE_MPEG7_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/mpeg7-dev"
+    CACHE PATH "Folder of the MPEG-7 CE-Shape-1 silhouettes (PNG) used by the vision tests")
+
 # Every test folder with a CMakeLists.txt (unit, xml, fixtures, contract, alloc, vision_*, ...).
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT test_dirs)
 foreach(dir ${test_dirs})
   if(dir MATCHES "^vision_" AND NOT AGARRE_WITH_VISION)
+    continue()
+  endif()
+  if(dir MATCHES "^grasp_" AND NOT (AGARRE_WITH_GRASP AND AGARRE_WITH_VISION))
     continue()
   endif()
   if(NOT dir STREQUAL "fuzz" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -16,26 +16,12 @@
 #include "agarre/vision/histogram_valley_binarizer.hpp"
 #include "agarre/vision/object_extractor.hpp"
 #include "agarre/vision/object_selection.hpp"
+#include "bench_scene.hpp"
 
 namespace {
 
 using namespace agarre::vision;
-
-// A dark rounded plate with a round hole on a light background, with camera-like noise.
-const cv::Mat& scene() {
-  static const cv::Mat image = [] {
-    cv::Mat grey(480, 640, CV_8UC1, cv::Scalar(200));
-    cv::ellipse(grey, cv::RotatedRect({330.0f, 250.0f}, {260.0f, 170.0f}, 25.0f), cv::Scalar(60), cv::FILLED);
-    cv::circle(grey, {350, 240}, 35, cv::Scalar(200), cv::FILLED);
-    cv::Mat noise(grey.size(), CV_16SC1);
-    cv::RNG rng(42);
-    rng.fill(noise, cv::RNG::NORMAL, 0, 4);
-    cv::Mat noisy;
-    cv::add(grey, noise, noisy, cv::noArray(), CV_8U);
-    return noisy;
-  }();
-  return image;
-}
+using agarre::bench::scene;
 
 void BM_PrimaryPerception(benchmark::State& state) {
   HistogramValleyBinarizer binarizer({}, Polarity::automatic);

@@ -17,6 +17,24 @@ agarre_add_contract_test(agarre_core SET
   core.recorder.file=${contract_scratch}/recorded.agrec)
 set_tests_properties("contract: agarre_core" PROPERTIES FIXTURES_REQUIRED contract_recording)
 
+if(AGARRE_WITH_VISION)
+  # The vision sensors play files made at test time by the vision package's own example task.
+  add_test(NAME "contract: make the stereo sequence the vision sensors play"
+    COMMAND agarre run ${PROJECT_SOURCE_DIR}/tasks/make_stereo_sequence.xml --cycles 3 --quiet
+            --set left_files.folder=${contract_data}/sequence/left
+            --set left_files.video=${contract_data}/left.avi
+            --set right_files.folder=${contract_data}/sequence/right)
+  set_tests_properties("contract: make the stereo sequence the vision sensors play" PROPERTIES
+    FIXTURES_SETUP contract_sequence LABELS contract)
+  agarre_add_contract_test(agarre_vision SET
+    vision.still_image.file=${PROJECT_SOURCE_DIR}/docs/images/perception_stereo.png
+    vision.stereo_sequence.left=${contract_data}/sequence/left
+    vision.stereo_sequence.right=${contract_data}/sequence/right
+    vision.camera.url=${contract_data}/left.avi
+    vision.frame_writer.folder=${contract_scratch}/frames vision.frame_writer.window=off)
+  set_tests_properties("contract: agarre_vision" PROPERTIES FIXTURES_REQUIRED contract_sequence)
+endif()
+
 # Each check of the kit, shown to fail on a fixture that breaks its rule.
 function(agarre_expect_contract_failure name fixture test_spec expected)
   add_test(NAME "contract kit: ${name}"

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
+#include <string_view>
 #include <string>
 
 #include "agarre/host/executor.hpp"
@@ -29,6 +31,21 @@ struct Loaded {
 Loaded load_text(const std::string& xml, const std::string& path = "inline.xml",
                  const std::vector<ParamOverride>& overrides = {});
 Loaded load_file(const std::string& path, const std::vector<ParamOverride>& overrides = {});
+// The value on output `port` of the component at `path` this cycle; null when absent.
+// Throws std::logic_error when there is no such port or its type is not T (a test mistake).
+template <PortType T>
+const T* output_value(const Task& task, std::string_view path, std::string_view port) {
+  const std::size_t i = task.find(path);
+  if (i == task.nodes().size()) throw std::logic_error("no component '" + std::string(path) + "'");
+  OutputBase* out = task.nodes()[i].component->find_output(port);
+  if (!out) throw std::logic_error("'" + std::string(path) + "' has no output '" + std::string(port) + "'");
+  if (!(out->type() == type_tag<T>()))
+    throw std::logic_error("output '" + std::string(port) + "' is " + out->type().str() + ", not " + type_tag<T>().str());
+  // The type tag matched, so the output is an Output<T> (no dynamic_cast across libraries).
+  const auto* typed = static_cast<const Output<T>*>(out);
+  return typed->present() ? &typed->last() : nullptr;
+}
+
 // Writes `text` to `path` (creating folders); returns `path`.
 std::string write_file(const std::string& path, const std::string& text);
 

@@ -1,8 +1,6 @@
 # Unit tests of the primary-perception library (thesis §4.2, §4.5) on synthetic images with
 # ground truth and on the MPEG-7 silhouettes.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
-set(AGARRE_MPEG7_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/mpeg7-dev"
-    CACHE PATH "Folder of the MPEG-7 CE-Shape-1 silhouettes (PNG) used by the perception tests")
 
 add_executable(agarre_vision_perception_tests
   main.cpp

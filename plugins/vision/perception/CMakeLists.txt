@@ -21,7 +21,3 @@ target_include_directories(agarre_vision_perception PUBLIC
 target_compile_features(agarre_vision_perception PUBLIC cxx_std_20)
 target_link_libraries(agarre_vision_perception PUBLIC opencv_core opencv_imgproc)
 agarre_set_warnings(agarre_vision_perception)
-
-if(AGARRE_BUILD_BENCHMARKS)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/vision ${CMAKE_BINARY_DIR}/bench/vision)
-endif()
