@@ -113,7 +113,7 @@ TEST_CASE("a looped sequence starts again with stamps that keep increasing, and 
   }
 }
 
-TEST_CASE("a mono sequence writes only left; done_at_end=false stays silent", "[sensors]") {
+TEST_CASE("a mono sequence writes only left, and done_at_end=false keeps it silent", "[sensors]") {
   const auto dir = agarre::test::scratch_dir("seq_mono");
   write_frames(dir, 1, 10);
   SensorTask task(sequence(dir, "", param("done_at_end", "false") + param("grey", "false") + param("camera_left", "cam")));

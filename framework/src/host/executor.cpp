@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <thread>
 
-#include "thread_pool.hpp"
+#include "dag_runner.hpp"
 
 namespace agarre {
 
 // Collects one component's signals during its step; merged in execution order afterwards
-// so that parallel levels still give a deterministic signal order.
+// so that parallel steps still give a deterministic signal order.
 class Executor::NodeSink final : public SignalSink {
  public:
   explicit NodeSink(std::string path) : path_(std::move(path)) {}
@@ -21,13 +21,28 @@ class Executor::NodeSink final : public SignalSink {
   std::string path_;
 };
 
+namespace {
+
+// For each node, the nodes that read its outputs without delay, each once.
+std::vector<std::vector<std::size_t>> undelayed_successors(const Task& task) {
+  std::vector<std::vector<std::size_t>> next(task.nodes().size());
+  for (const FlatEdge& e : task.edges()) {
+    if (e.delay != 0) continue;
+    auto& list = next[e.from];
+    if (std::find(list.begin(), list.end(), e.to) == list.end()) list.push_back(e.to);
+  }
+  return next;
+}
+
+}  // namespace
+
 Executor::Executor(Task& task) : task_(task) {
   for (const auto& n : task_.nodes()) sinks_.push_back(std::make_unique<NodeSink>(n.path));
   failure_counts_.assign(task_.nodes().size(), 0);
   const unsigned threads = task_.settings().threads;
   std::size_t widest = 0;
   for (const auto& l : task_.levels()) widest = std::max(widest, l.size());
-  if (threads > 1 && widest > 1) pool_ = std::make_unique<ThreadPool>(threads - 1);
+  if (threads > 1 && widest > 1) runner_ = std::make_unique<DagRunner>(undelayed_successors(task_), task_.order(), threads - 1);
 }
 
 Executor::~Executor() {
@@ -92,21 +107,14 @@ void Executor::step_cycle(double time_s) {
     void raise(std::string_view, std::string_view) override {}
   } null_sink;
   const StepContext base(cycle_, time_s, task_.settings().period_s, null_sink);
-  if (pool_) {
-    for (const auto& level : task_.levels()) {
-      if (level.size() == 1) {
-        step_node(level[0], base);
-      } else {
-        // The closure holds one pointer so that std::function keeps it in its small buffer:
-        // capturing this, level and base (24 bytes) allocated once per level per cycle.
-        const struct {
-          Executor* executor;
-          const std::vector<std::size_t>* level;
-          const StepContext* base;
-        } job{this, &level, &base};
-        pool_->parallel_for(level.size(), [&job](std::size_t k) { job.executor->step_node((*job.level)[k], *job.base); });
-      }
-    }
+  if (runner_) {
+    // The closure holds one pointer so that std::function keeps it in its small buffer:
+    // capturing this and base (16 bytes) would allocate once per cycle.
+    const struct {
+      Executor* executor;
+      const StepContext* base;
+    } job{this, &base};
+    runner_->run([&job](std::size_t i) { job.executor->step_node(i, *job.base); });
   } else {
     for (auto i : task_.order()) step_node(i, base);
   }

@@ -42,7 +42,7 @@ struct RunResult {
   bool ok() const { return failures.empty(); }
 };
 
-class ThreadPool;
+class DagRunner;
 
 class Executor {
  public:
@@ -80,7 +80,7 @@ class Executor {
 
   Task& task_;
   std::vector<std::unique_ptr<NodeSink>> sinks_;
-  std::unique_ptr<ThreadPool> pool_;
+  std::unique_ptr<DagRunner> runner_;
   std::uint64_t cycle_ = 0;
   double time_s_ = 0.0;
   bool started_ = false;
