@@ -35,6 +35,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core)
 
 include(AgarrePlugin)
+include(AgarreAlgorithmLibrary)
 
 add_subdirectory(framework)
 add_subdirectory(plugins)

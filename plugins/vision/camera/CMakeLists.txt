@@ -4,7 +4,8 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 
-add_library(agarre_vision_camera STATIC
+agarre_add_algorithm_library(agarre_vision_camera ALIAS vision_camera
+  SOURCES
   src/rigid_transform.cpp
   src/intrinsics.cpp
   src/camera_configuration.cpp
@@ -21,24 +22,8 @@ add_library(agarre_vision_camera STATIC
   src/calibration_io_ros.cpp
   src/calibration_io_xml.cpp
   src/xml_errors.cpp
-)
-add_library(agarre::vision_camera ALIAS agarre_vision_camera)
-target_include_directories(agarre_vision_camera
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(agarre_vision_camera
   PUBLIC Eigen3::Eigen
   PRIVATE opencv_core tinyxml2::tinyxml2)
-set_target_properties(agarre_vision_camera PROPERTIES
-  POSITION_INDEPENDENT_CODE ON
-  CXX_VISIBILITY_PRESET hidden
-  VISIBILITY_INLINES_HIDDEN ON)
-# Linked into plugins, which are built with -fno-gnu-unique so that dlclose() unmaps them
-# (PLATFORM_NOTES, Boost.DLL); this library must not bring STB_GNU_UNIQUE symbols back in.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(agarre_vision_camera PRIVATE -fno-gnu-unique)
-endif()
-agarre_set_warnings(agarre_vision_camera)
 
 # The calibration of the simulated stereo head, for tasks and the simulator.
 set(AGARRE_SIM_STEREO_HEAD_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/data/sim_stereo_head.xml
