@@ -13,7 +13,7 @@ option(AGARRE_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(AGARRE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(AGARRE_WERROR "Treat warnings in agarre code as errors" OFF)
 option(AGARRE_WITH_VISION "Build the vision package (needs OpenCV videoio and highgui)" ON)
-option(AGARRE_WITH_GRASP "Build the grasp package (work in progress, issue 4; needs the vision package)" OFF)
+option(AGARRE_WITH_GRASP "Build the grasp package (needs the vision package)" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

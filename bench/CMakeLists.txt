@@ -24,3 +24,8 @@ agarre_add_benchmark(agarre_bench_task_loading task_loading_bench.cpp)
 if(AGARRE_WITH_VISION)
   add_subdirectory(vision)
 endif()
+
+# The grasp package's benchmark (the fast search against the brute-force reference).
+if(AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
+  add_subdirectory(grasp)
+endif()

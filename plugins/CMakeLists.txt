@@ -5,7 +5,7 @@ add_subdirectory(demo)
 if(AGARRE_WITH_VISION)
   add_subdirectory(vision)
 endif()
-# The grasp package (issue 4) is work in progress: built only on request until it is done.
+# The grasp package (thesis ch. 5) builds on the vision package's object descriptions.
 if(AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
   add_subdirectory(grasp)
 endif()

@@ -35,6 +35,11 @@ if(AGARRE_WITH_VISION)
   set_tests_properties("contract: agarre_vision" PROPERTIES FIXTURES_REQUIRED contract_sequence)
 endif()
 
+if(AGARRE_WITH_GRASP AND TARGET agarre_grasp)
+  # grasp.search and grasp.annotate need no files; with absent inputs they write nothing.
+  agarre_add_contract_test(agarre_grasp)
+endif()
+
 # Each check of the kit, shown to fail on a fixture that breaks its rule.
 function(agarre_expect_contract_failure name fixture test_spec expected)
   add_test(NAME "contract kit: ${name}"

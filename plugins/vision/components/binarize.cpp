@@ -15,7 +15,7 @@
 #include "agarre/vision/adaptive_binarizer.hpp"
 #include "agarre/vision/histogram_valley_binarizer.hpp"
 #include "agarre/vision/otsu_binarizer.hpp"
-#include "failure_log.hpp"
+#include "agarre/failure_log.hpp"
 
 namespace agarre::vision {
 namespace {

@@ -12,7 +12,7 @@
 #include "active_window.hpp"
 #include "agarre/plugin.hpp"
 #include "agarre/types/image.hpp"
-#include "failure_log.hpp"
+#include "agarre/failure_log.hpp"
 
 namespace agarre::vision {
 
@@ -82,6 +82,16 @@ class Camera final : public Component {
     return url_.empty() ? "camera device " + std::to_string(device_) : "'" + url_ + "'";
   }
 
+  // A file is opened by the decoders only (FFmpeg, then GStreamer): with CAP_ANY, OpenCV
+  // 4.6 also probes the camera back-ends, gphoto2's among them, which scans the USB bus for
+  // each file it cannot decode (and leaks what it found). Pipelines and URLs go to CAP_ANY.
+  bool open_url() {
+    if (!is_file_) return capture_.open(url_);
+    for (const int api : {cv::CAP_FFMPEG, cv::CAP_GSTREAMER})
+      if (capture_.open(url_, api) && capture_.isOpened()) return true;
+    return false;
+  }
+
   // A file is played frame by frame to its end; anything else is live.
   Status open() {
     capture_.release();
@@ -94,7 +104,7 @@ class Camera final : public Component {
     const bool looks_like_file = url_.find("://") == std::string::npos && url_.find('!') == std::string::npos;
     if (!url_.empty() && looks_like_file && !std::filesystem::exists(url_, ec))
       return Status::refuse("cannot open '" + url_ + "' (no such file)");
-    const bool opened = url_.empty() ? capture_.open(device_) : capture_.open(url_);
+    const bool opened = url_.empty() ? capture_.open(device_) : open_url();
     if (!opened || !capture_.isOpened()) {
       capture_.release();
       if (url_.empty())

@@ -13,7 +13,7 @@
 #include "agarre/types/image.hpp"
 #include "agarre/vision/object_extractor.hpp"
 #include "agarre/vision/port_types.hpp"
-#include "failure_log.hpp"
+#include "agarre/failure_log.hpp"
 
 namespace agarre::vision {
 namespace {

@@ -1,6 +1,7 @@
 // Logs a component's per-cycle failures without flooding the log: a failure is logged when
 // it starts or its reason changes, and the recovery is logged with how many cycles it lasted.
 // A camera at 30 Hz that loses the object for a minute would otherwise write 1800 lines.
+// Use one per kind of failure, as a member: `FailureLog failures_{*this};`.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +10,7 @@
 
 #include "agarre/component.hpp"
 
-namespace agarre::vision {
+namespace agarre {
 
 class FailureLog {
  public:
@@ -35,4 +36,4 @@ class FailureLog {
   std::uint64_t cycles_ = 0;
 };
 
-}  // namespace agarre::vision
+}  // namespace agarre

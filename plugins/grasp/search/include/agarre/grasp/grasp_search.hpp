@@ -1,0 +1,85 @@
+// The grasp search (thesis §5.2.7, algorithm 5.1): grasp regions, compatible pairs, refinement
+// of each pair to two contact points, evaluation, sorting and selection of the best grasp.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "agarre/grasp/compatible_regions.hpp"
+#include "agarre/grasp/curvature.hpp"
+#include "agarre/grasp/grasp_description.hpp"
+#include "agarre/grasp/grasp_evaluation.hpp"
+#include "agarre/grasp/grasp_regions.hpp"
+#include "agarre/vision/object_description.hpp"
+
+namespace agarre::grasp {
+
+struct SearchParams {
+  EvaluationParams evaluation;  // gripper, thresholds α β γ, weights, curvature measure, k
+  // Region extraction (step 1); the flatness threshold is evaluation.thresholds.alpha_deg.
+  double max_region_turn_deg = 20.0;
+  int min_region_points = 5;
+  // Refinement (step 3): the thesis tries "a neighbourhood around the center of the regions".
+  // Here the neighbourhood's centre in each region is its point nearest to the line, along the
+  // pair's mean normal, through the confronted part of the two regions and as close to the
+  // centroid as that part allows; points within this many contour points of it are tried.
+  // Exhaustive tries every point of both regions.
+  int refine_radius_points = 8;
+  bool exhaustive_refinement = false;
+};
+
+// Throws std::invalid_argument naming the parameter when a value is out of range.
+void validate(const SearchParams& params);
+
+struct GraspCandidate {
+  vision::LocationCoord first;   // contact 1 (on the pair's first region)
+  vision::LocationCoord second;  // contact 2
+  cv::Point2d point1, point2;
+  GraspEvaluation evaluation;
+  int region1 = -1;  // indices into SearchResult::regions (-1: not from regions, brute force)
+  int region2 = -1;
+};
+
+enum class SearchStatus {
+  ok,
+  degenerate_input,    // no contour, no area, or every contour too short for the finger width
+  no_regions,          // no run of points flat enough and long enough
+  no_compatible_pair,  // regions, but none opposed and confronted: no stable grasp
+  none_feasible,       // candidates, but none within the gripper's opening range
+};
+
+std::string_view to_string(SearchStatus status);
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::degenerate_input;
+  std::string reason;  // a sentence; empty when ok
+  std::vector<GraspRegion> regions;
+  std::vector<RegionPair> pairs;
+  std::vector<GraspCandidate> candidates;  // one per compatible pair, best first (better())
+  std::optional<GraspDescription> best;    // candidates[0] when status == ok
+};
+
+// Reuses its buffers between calls; one searcher per thread.
+class GraspSearcher final {
+ public:
+  explicit GraspSearcher(SearchParams params = {});
+  // Overwrites `result` (buffers reused) and returns its status.
+  SearchStatus search(const vision::ObjectDescription& object, SearchResult& result);
+  const SearchParams& params() const { return params_; }
+
+ private:
+  GraspCandidate refine(const vision::ObjectDescription& object, const GraspRegion& a, const GraspRegion& b,
+                        int region_a, int region_b) const;
+
+  SearchParams params_;
+  int k_ = 1;
+  std::vector<std::vector<PointGeometry>> geometry_;  // per contour
+};
+
+// Shared by the search and the brute force: status and best description from sorted
+// candidates (sorts them). The object is copied into the description.
+void finish_search(const vision::ObjectDescription& object, const GripperModel& gripper, SearchResult& result);
+
+}  // namespace agarre::grasp

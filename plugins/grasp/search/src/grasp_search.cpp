@@ -1,0 +1,182 @@
+#include "agarre/grasp/grasp_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace agarre::grasp {
+
+namespace {
+
+void fail(SearchResult& result, SearchStatus status, std::string reason) {
+  result.status = status;
+  result.reason = std::move(reason);
+  result.best.reset();
+}
+
+}  // namespace
+
+std::string_view to_string(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::ok: return "ok";
+    case SearchStatus::degenerate_input: return "degenerate input";
+    case SearchStatus::no_regions: return "no grasp regions";
+    case SearchStatus::no_compatible_pair: return "no compatible pair of regions";
+    case SearchStatus::none_feasible: return "no feasible grasp";
+  }
+  return "unknown";
+}
+
+void validate(const SearchParams& params) {
+  validate(params.evaluation);
+  if (!std::isfinite(params.max_region_turn_deg) || params.max_region_turn_deg <= 0.0 ||
+      params.max_region_turn_deg > 360.0)
+    throw std::invalid_argument("max_region_turn_deg must be in (0, 360] degrees");
+  if (params.min_region_points < 1) throw std::invalid_argument("min_region_points must be >= 1 contour point");
+  if (params.refine_radius_points < 0) throw std::invalid_argument("refine_radius_points must be >= 0 contour points");
+}
+
+GraspSearcher::GraspSearcher(SearchParams params) : params_(params) {
+  validate(params_);
+  k_ = effective_k(params_.evaluation);
+}
+
+namespace {
+
+// Offset j (0 <= j < region.count) of the region's point nearest to the line {p : p . across = s}.
+int nearest_to_line(const std::vector<cv::Point2d>& points, const GraspRegion& region, cv::Point2d across, double s) {
+  const int n = static_cast<int>(points.size());
+  int best = region.count / 2;
+  double best_distance = std::abs(points[region.point(best, n)].dot(across) - s);
+  for (int j = 0; j < region.count; ++j) {
+    const double distance = std::abs(points[region.point(j, n)].dot(across) - s);
+    if (distance < best_distance) {
+      best = j;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+GraspCandidate GraspSearcher::refine(const vision::ObjectDescription& object, const GraspRegion& a,
+                                     const GraspRegion& b, int region_a, int region_b) const {
+  const auto& points_a = object.contours[a.contour].points;
+  const auto& points_b = object.contours[b.contour].points;
+  const int na = static_cast<int>(points_a.size());
+  const int nb = static_cast<int>(points_b.size());
+  // The neighbourhood is centred where the regions face each other: on the grasp line, along
+  // the pair's mean normal, through the part of the regions that is confronted, as close to
+  // the centroid as that part allows (the centres of long regions that only partly face each
+  // other would give an oblique line).
+  cv::Point2d direction = a.inward_normal - b.inward_normal;
+  direction /= std::max(1e-12, std::hypot(direction.x, direction.y));
+  const cv::Point2d across(-direction.y, direction.x);
+  const Extent extent_a = region_extent(a, points_a, across);
+  const Extent extent_b = region_extent(b, points_b, across);
+  const double low = std::max(extent_a.low, extent_b.low), high = std::min(extent_a.high, extent_b.high);
+  const double target = low <= high ? std::clamp(object.moments.centroid.dot(across), low, high) : 0.5 * (low + high);
+  const auto range = [&](const std::vector<cv::Point2d>& points, const GraspRegion& r) {
+    if (params_.exhaustive_refinement) return std::pair{0, r.count - 1};
+    const int middle = nearest_to_line(points, r, across, target);
+    return std::pair{std::max(0, middle - params_.refine_radius_points),
+                     std::min(r.count - 1, middle + params_.refine_radius_points)};
+  };
+  const auto [ja_low, ja_high] = range(points_a, a);
+  const auto [jb_low, jb_high] = range(points_b, b);
+  GraspCandidate best;
+  best.region1 = region_a;
+  best.region2 = region_b;
+  bool found = false;
+  for (int ja = ja_low; ja <= ja_high; ++ja) {
+    const int pa = a.point(ja, na);
+    for (int jb = jb_low; jb <= jb_high; ++jb) {
+      const int pb = b.point(jb, nb);
+      const auto evaluation = evaluate_contacts(points_a[pa], geometry_[a.contour][pa], points_b[pb],
+                                                geometry_[b.contour][pb], object.moments.centroid,
+                                                params_.evaluation);
+      if (!evaluation || (found && !better(*evaluation, best.evaluation))) continue;
+      found = true;
+      best.evaluation = *evaluation;
+      best.first = {a.contour, pa};
+      best.second = {b.contour, pb};
+      best.point1 = points_a[pa];
+      best.point2 = points_b[pb];
+    }
+  }
+  if (!found) best.region1 = -1;
+  return best;
+}
+
+SearchStatus GraspSearcher::search(const vision::ObjectDescription& object, SearchResult& result) {
+  result.regions.clear();
+  result.pairs.clear();
+  result.candidates.clear();
+  result.best.reset();
+  result.reason.clear();
+  if (object.contours.empty() || !(object.moments.area_px2 > 0.0)) {
+    fail(result, SearchStatus::degenerate_input, "the object has no contour or no area");
+    return result.status;
+  }
+  // Step 1: curvature, normals and grasp regions of every contour (external and holes).
+  geometry_.resize(object.contours.size());
+  const RegionParams region_params{params_.evaluation.thresholds.alpha_deg, params_.max_region_turn_deg,
+                                   params_.min_region_points};
+  bool any_usable = false;
+  for (int c = 0; c < static_cast<int>(object.contours.size()); ++c) {
+    contour_geometry(object.contours[c], k_, params_.evaluation.measure, geometry_[c]);
+    any_usable = any_usable || !geometry_[c].empty();
+    extract_regions(c, geometry_[c], region_params, result.regions);
+  }
+  if (!any_usable) {
+    fail(result, SearchStatus::degenerate_input,
+         "every contour has fewer than " + std::to_string(min_points_for_k(k_)) +
+             " points, the neighbourhood of the finger width (k = " + std::to_string(k_) + ")");
+    return result.status;
+  }
+  if (result.regions.empty()) {
+    fail(result, SearchStatus::no_regions,
+         "no run of at least " + std::to_string(params_.min_region_points) + " points with an angle of at least " +
+             std::to_string(params_.evaluation.thresholds.alpha_deg) + " deg");
+    return result.status;
+  }
+  // Step 2: compatible pairs. Steps 3 and 4: one refined, evaluated candidate per pair.
+  compatible_pairs(object, result.regions, params_.evaluation.thresholds.beta_deg, result.pairs);
+  for (const RegionPair& pair : result.pairs) {
+    GraspCandidate candidate =
+        refine(object, result.regions[pair.first], result.regions[pair.second], pair.first, pair.second);
+    if (candidate.region1 >= 0) result.candidates.push_back(candidate);
+  }
+  if (result.candidates.empty()) {
+    fail(result, SearchStatus::no_compatible_pair,
+         std::to_string(result.regions.size()) +
+             " grasp regions, but no two with opposed normals (pi +/- 2 beta) that face each other");
+    return result.status;
+  }
+  // Step 5.
+  finish_search(object, params_.evaluation.gripper, result);
+  return result.status;
+}
+
+void finish_search(const vision::ObjectDescription& object, const GripperModel& gripper, SearchResult& result) {
+  std::stable_sort(result.candidates.begin(), result.candidates.end(),
+                   [](const GraspCandidate& a, const GraspCandidate& b) { return better(a.evaluation, b.evaluation); });
+  const GraspCandidate& top = result.candidates.front();
+  if (!top.evaluation.feasible) {
+    fail(result, SearchStatus::none_feasible,
+         std::to_string(result.candidates.size()) + " candidate grasps, none with an opening within [" +
+             std::to_string(gripper.min_opening_px) + ", " + std::to_string(gripper.max_opening_px) + "] px");
+    return;
+  }
+  result.best = GraspDescription::from_location(object, gripper, top.first, top.second);
+  if (!result.best) {
+    fail(result, SearchStatus::degenerate_input, "the best candidate's points could not be described");
+    return;
+  }
+  result.status = SearchStatus::ok;
+  result.reason.clear();
+}
+
+}  // namespace agarre::grasp
