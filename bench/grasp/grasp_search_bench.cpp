@@ -57,7 +57,7 @@ void BM_GraspSearch(benchmark::State& state) {
   state.counters["candidates"] = static_cast<double>(result.candidates.size());
   state.counters["quality"] = result.candidates.empty() ? -1.0 : result.candidates.front().evaluation.quality;
 }
-BENCHMARK(BM_GraspSearch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GraspSearch)->Unit(benchmark::kMicrosecond)->Repetitions(9)->ReportAggregatesOnly(true);
 
 void BM_GraspSearchExhaustiveRefinement(benchmark::State& state) {
   cv::setNumThreads(1);
@@ -68,7 +68,7 @@ void BM_GraspSearchExhaustiveRefinement(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(searcher.search(plate(), result));
   state.counters["quality"] = result.candidates.empty() ? -1.0 : result.candidates.front().evaluation.quality;
 }
-BENCHMARK(BM_GraspSearchExhaustiveRefinement)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_GraspSearchExhaustiveRefinement)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void BM_BruteForce(benchmark::State& state) {
   cv::setNumThreads(1);
@@ -81,7 +81,7 @@ void BM_BruteForce(benchmark::State& state) {
   state.counters["pairs"] = static_cast<double>(result.pairs_evaluated);
   state.counters["quality"] = result.best ? result.best->evaluation.quality : -1.0;
 }
-BENCHMARK(BM_BruteForce)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BruteForce)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 
