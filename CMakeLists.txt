@@ -14,6 +14,7 @@ option(AGARRE_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 option(AGARRE_WERROR "Treat warnings in agarre code as errors" OFF)
 option(AGARRE_WITH_VISION "Build the vision package (needs OpenCV videoio and highgui)" ON)
 option(AGARRE_WITH_GRASP "Build the grasp package (needs the vision package)" ON)
+option(AGARRE_WITH_TRACKING "Build the tracking package (work in progress, issue 5; needs the grasp package)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

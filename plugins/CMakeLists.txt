@@ -9,3 +9,7 @@ endif()
 if(AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
   add_subdirectory(grasp)
 endif()
+# The tracking package (issue 5) is work in progress: built only on request until it is done.
+if(AGARRE_WITH_TRACKING AND AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
+  add_subdirectory(tracking)
+endif()

@@ -10,6 +10,14 @@ target_compile_definitions(agarre_test_support PUBLIC
   AGARRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AGARRE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 agarre_set_warnings(agarre_test_support)
+if(AGARRE_WITH_VISION)
+  # The vision plugins load OpenCV's video I/O, whose back-ends (FFmpeg, GStreamer) allocate
+  # once when loaded and are unloaded with the last plugin at exit; LeakSanitizer then reports
+  # that memory as leaked from an unknown module. Test executables keep videoio loaded.
+  find_package(OpenCV 4 REQUIRED COMPONENTS videoio)
+  target_link_libraries(agarre_test_support PUBLIC opencv_videoio)
+  target_compile_definitions(agarre_test_support PRIVATE AGARRE_TEST_KEEP_VIDEOIO)
+endif()
 
 set(AGARRE_MPEG7_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/mpeg7-dev"
     CACHE PATH "Folder of the MPEG-7 CE-Shape-1 silhouettes (PNG) used by the vision tests")
@@ -22,6 +30,9 @@ foreach(dir ${test_dirs})
     continue()
   endif()
   if(dir MATCHES "^grasp_" AND NOT (AGARRE_WITH_GRASP AND AGARRE_WITH_VISION))
+    continue()
+  endif()
+  if(dir MATCHES "^tracking_" AND NOT (AGARRE_WITH_TRACKING AND AGARRE_WITH_GRASP AND AGARRE_WITH_VISION))
     continue()
   endif()
   if(NOT dir STREQUAL "fuzz" AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

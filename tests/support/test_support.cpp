@@ -3,6 +3,16 @@
 #include <filesystem>
 #include <fstream>
 
+#ifdef AGARRE_TEST_KEEP_VIDEOIO
+#include <opencv2/videoio/registry.hpp>
+
+namespace {
+// A reference to videoio, so that the linker keeps it among the executable's libraries (see
+// tests/CMakeLists.txt) and it stays loaded after the plugins are unloaded.
+[[maybe_unused]] const bool videoio_kept_loaded = !cv::videoio_registry::getBackends().empty();
+}  // namespace
+#endif
+
 namespace agarre::test {
 namespace fs = std::filesystem;
 

@@ -1,0 +1,65 @@
+// Automatic set-up of a closed approximating B-spline from a contour (thesis §4.4.2):
+// initialisation from the k-cosine curvature, control points from intersections of tangents,
+// refinement by splitting spans at the break location, deletion of control points in the two
+// failure cases of the correspondence search.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agarre/tracking/bspline.hpp"
+#include "agarre/tracking/characteristic_points.hpp"
+#include "agarre/vision/contour.hpp"
+
+namespace agarre::tracking {
+
+struct SetupParams {
+  CharacteristicParams characteristic;
+  // The desired degree of accuracy E (px): the largest allowed error between the contour and
+  // the spline (both ways, see SetupResult).
+  double accuracy_px = 3.0;
+  // Refinement iterations at most (one iteration splits every span that is too far, or
+  // deletes the control points of the failed spans). 0 keeps the initial spline.
+  int max_iterations = 10;
+  // Knots added in the largest gaps when the curvature gives fewer (a disk has no extremum).
+  int min_initial_knots = 6;
+  // Half-width of the chord p_{i-h} p_{i+h} that gives the tangent at a knot, as a fraction
+  // of the contour's points (at least 2 points).
+  double tangent_fraction = 0.01;
+  // How far along a spline normal a contour intersection is searched, as a fraction of the
+  // contour's bounding-box diagonal: beyond it there is "no correspondence".
+  double correspondence_range_fraction = 0.25;
+  // Samples per span at which the normal correspondence is measured.
+  int samples_per_span = 8;
+};
+
+// Nullopt when the parameters are valid, else a sentence naming the parameter and its range.
+std::optional<std::string> validate(const SetupParams& params);
+
+struct SetupResult {
+  bool ok = false;
+  std::string reason;  // why not ok
+  ClosedBSpline spline;
+  // Contour index P of the knot where each span j starts (span j runs to knot j + 1).
+  std::vector<int> knots;
+  int initial_control_points = 0;
+  int iterations = 0;             // refinement iterations performed
+  int deleted_control_points = 0;  // by the two failure cases
+  // Largest distance from a contour point to the spline (px): the achieved accuracy.
+  double accuracy_px = 0.0;
+  // Largest distance from a spline sample to its correspondence on the contour along the
+  // spline normal (px), the thesis's error; infinite when a sample has no correspondence.
+  double normal_error_px = 0.0;
+  bool accuracy_reached = false;  // max(accuracy_px, normal_error_px) <= desired accuracy
+};
+
+// Preconditions: none; a contour too short for the k-cosine or invalid parameters give ok = false.
+SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& params = {});
+
+// Largest distance from a point of `points` to the closed polyline of `samples_per_span`
+// samples per span of the spline (px).
+double max_distance_to_spline(const std::vector<cv::Point2d>& points, const ClosedBSpline& spline,
+                              int samples_per_span = 16);
+
+}  // namespace agarre::tracking

@@ -1,0 +1,338 @@
+#include "agarre/tracking/bspline_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "agarre/grasp/curvature.hpp"
+#include "normal_correspondence.hpp"
+
+namespace agarre::tracking {
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr int max_deletion_passes = 3;
+
+int wrap(int index, int n) { return ((index % n) + n) % n; }
+
+// Span j of the spline: its control point P_j (the middle one of the three that influence it)
+// and the contour range [from, to] between its knots (wrapping), where it is split.
+struct Span {
+  int from = 0;
+  int to = 0;
+  cv::Point2d control;
+};
+
+struct SpanError {
+  double error_px = 0.0;
+  int break_location = -1;  // contour index strictly inside the span's range, -1 if none
+  double break_error_px = -1.0;
+};
+
+struct Measurement {
+  std::vector<SpanError> spans;
+  std::vector<int> delete_controls;  // failure cases 1 and 2
+  double accuracy_px = 0.0;
+  double normal_error_px = 0.0;
+};
+
+class Fitter {
+ public:
+  Fitter(const vision::Contour& contour, const SetupParams& params)
+      : points_(contour.points), params_(params), n_(contour.point_count()) {
+    tangent_half_ = std::max(2, static_cast<int>(std::lround(params.tangent_fraction * n_)));
+    cv::Point2d low = points_.front(), high = points_.front();
+    for (const cv::Point2d& p : points_) {
+      low = {std::min(low.x, p.x), std::min(low.y, p.y)};
+      high = {std::max(high.x, p.x), std::max(high.y, p.y)};
+    }
+    range_px_ = params.correspondence_range_fraction * std::hypot(high.x - low.x, high.y - low.y);
+  }
+
+  std::vector<Span> initial_spans(const vision::Contour& contour) const {
+    std::vector<int> knots;
+    for (const CharacteristicPoint& p : select_knots(characteristic_points(contour, params_.characteristic)))
+      knots.push_back(p.index);
+    std::sort(knots.begin(), knots.end());
+    knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+    const int wanted = std::max(params_.min_initial_knots, ClosedBSpline::min_control_points());
+    if (knots.empty()) knots.push_back(0);
+    while (static_cast<int>(knots.size()) < wanted) insert_in_largest_gap(knots);
+    split_turns_too_large(knots);
+    std::vector<Span> spans(knots.size());
+    for (std::size_t j = 0; j < knots.size(); ++j) {
+      spans[j].from = knots[j];
+      spans[j].to = knots[(j + 1) % knots.size()];
+      spans[j].control = control_between(spans[j].from, spans[j].to);
+    }
+    return spans;
+  }
+
+  // The inside of the range between knots, from `from` (excluded) to `to` (excluded).
+  bool strictly_inside(int index, const Span& span) const {
+    const int offset = wrap(index - span.from, n_);
+    return offset > 0 && offset < gap(span);
+  }
+  int gap(const Span& span) const {
+    const int g = wrap(span.to - span.from, n_);
+    return g == 0 ? n_ : g;
+  }
+
+  // Where the tangents at two knots meet, in front of the first and behind the second, no
+  // farther from the chord's midpoint than the chord is long (a turn of up to about 90
+  // degrees); nullopt otherwise (parallel tangents, an S-bend, a turn too large for one span).
+  std::optional<cv::Point2d> tangent_intersection(int a, int b) const {
+    const cv::Point2d ta = tangent(a), tb = tangent(b);
+    double lambda = 0.0, mu = 0.0;
+    if (!intersect_lines(points_[a], ta, points_[b], tb, lambda, mu) || lambda < 0.0 || mu > 0.0) return std::nullopt;
+    const cv::Point2d meeting = points_[a] + lambda * ta;
+    const cv::Point2d chord = points_[b] - points_[a];
+    const cv::Point2d from_middle = meeting - 0.5 * (points_[a] + points_[b]);
+    if (from_middle.dot(from_middle) > chord.dot(chord)) return std::nullopt;
+    return meeting;
+  }
+
+  // The control point of the span between two knots: the tangents' intersection, else the
+  // chord's midpoint (exact for a straight piece; refinement splits the others).
+  cv::Point2d control_between(int a, int b) const {
+    return tangent_intersection(a, b).value_or(0.5 * (points_[a] + points_[b]));
+  }
+
+  Measurement measure(const std::vector<Span>& spans) const {
+    const ClosedBSpline spline(controls(spans));
+    const int count = static_cast<int>(spans.size());
+    const int per_span = params_.samples_per_span;
+    Measurement m;
+    m.spans.resize(spans.size());
+    // Correspondences of the span starts, shared by consecutive spans.
+    std::vector<NormalCorrespondence> starts(spans.size());
+    for (int j = 0; j < count; ++j)
+      starts[j] = intersect_normal(points_, spline.point(j), spline.unit_normal(j), range_px_);
+    for (int j = 0; j < count; ++j) {
+      const NormalCorrespondence& start = starts[j];
+      const NormalCorrespondence& end = starts[(j + 1) % count];
+      if (!start.found || normals_cross_first(spline, j, start, end))
+        m.delete_controls.push_back(j);  // case 1: the second of the three control points
+      else if (!end.found)
+        m.delete_controls.push_back((j + 1) % count);  // case 2: the third
+      SpanError& error = m.spans[j];
+      for (int i = 0; i < per_span; ++i) {
+        const double t = j + static_cast<double>(i) / per_span;
+        const NormalCorrespondence c =
+            i == 0 ? start : intersect_normal(points_, spline.point(t), spline.unit_normal(t), range_px_);
+        const double e = c.found ? std::abs(c.signed_distance) : infinity;
+        error.error_px = std::max(error.error_px, e);
+        m.normal_error_px = std::max(m.normal_error_px, e);
+        if (c.found) consider_break(error, spans[j], c.contour_index, e);
+      }
+    }
+    const std::vector<double> distances = distances_to(spline);
+    for (int j = 0; j < count; ++j)
+      for (int d = 0; d <= gap(spans[j]); ++d) {
+        const int p = wrap(spans[j].from + d, n_);
+        m.spans[j].error_px = std::max(m.spans[j].error_px, distances[p]);
+        // A knot far from the spline is pulled in by a new knot next to it: the new control
+        // point lies on the knot's tangent, near the knot.
+        const int inward = std::max(1, gap(spans[j]) / 4);
+        const int candidate = d == 0 ? wrap(p + inward, n_) : d == gap(spans[j]) ? wrap(p - inward, n_) : p;
+        consider_break(m.spans[j], spans[j], candidate, distances[p]);
+      }
+    m.accuracy_px = *std::max_element(distances.begin(), distances.end());
+    std::sort(m.delete_controls.begin(), m.delete_controls.end());
+    m.delete_controls.erase(std::unique(m.delete_controls.begin(), m.delete_controls.end()), m.delete_controls.end());
+    return m;
+  }
+
+  // Replaces every span whose error exceeds the accuracy by two spans meeting at its break
+  // location; returns how many were split.
+  int split(std::vector<Span>& spans, const Measurement& m) const {
+    std::vector<Span> refined;
+    int splits = 0;
+    for (std::size_t j = 0; j < spans.size(); ++j) {
+      const Span& span = spans[j];
+      const SpanError& error = m.spans[j];
+      int at = error.break_location;
+      if (error.error_px > params_.accuracy_px && at < 0 && gap(span) >= 2) at = wrap(span.from + gap(span) / 2, n_);
+      if (error.error_px <= params_.accuracy_px || at < 0) {
+        refined.push_back(span);
+        continue;
+      }
+      refined.push_back({span.from, at, control_between(span.from, at)});
+      refined.push_back({at, span.to, control_between(at, span.to)});
+      ++splits;
+    }
+    spans = std::move(refined);
+    return splits;
+  }
+
+  // Deletes the control points of the failure cases (from the highest index, so that the
+  // indices still to delete stay valid); the next span takes over the deleted span's range.
+  int remove(std::vector<Span>& spans, const std::vector<int>& indices) const {
+    int removed = 0;
+    for (auto it = indices.rbegin(); it != indices.rend(); ++it) {
+      if (static_cast<int>(spans.size()) <= ClosedBSpline::min_control_points()) break;
+      const int j = *it;
+      const int next = (j + 1) % static_cast<int>(spans.size());
+      spans[next].from = spans[j].from;
+      spans.erase(spans.begin() + j);
+      ++removed;
+    }
+    return removed;
+  }
+
+  static std::vector<cv::Point2d> controls(const std::vector<Span>& spans) {
+    std::vector<cv::Point2d> points;
+    for (const Span& span : spans) points.push_back(span.control);
+    return points;
+  }
+
+ private:
+  cv::Point2d tangent(int i) const {
+    const cv::Point2d chord = points_[wrap(i + tangent_half_, n_)] - points_[wrap(i - tangent_half_, n_)];
+    const double norm = std::hypot(chord.x, chord.y);
+    return norm > 0.0 ? chord / norm : cv::Point2d(1.0, 0.0);
+  }
+
+  // A knot in the middle of every piece whose tangents do not give a control point, until they
+  // all do (or the piece is a few points long).
+  void split_turns_too_large(std::vector<int>& knots) const {
+    constexpr int min_gap = 8;
+    for (std::size_t j = 0; j < knots.size();) {
+      const int from = knots[j], to = knots[(j + 1) % knots.size()];
+      const int g = wrap(to - from, n_) == 0 ? n_ : wrap(to - from, n_);
+      if (g >= min_gap && !tangent_intersection(from, to)) {
+        knots.insert(knots.begin() + static_cast<long>(j) + 1, wrap(from + g / 2, n_));
+        continue;  // check the first half again
+      }
+      ++j;
+    }
+    std::sort(knots.begin(), knots.end());
+  }
+
+  void insert_in_largest_gap(std::vector<int>& knots) const {
+    std::size_t widest = 0;
+    int widest_gap = -1;
+    for (std::size_t j = 0; j < knots.size(); ++j) {
+      int g = wrap(knots[(j + 1) % knots.size()] - knots[j], n_);
+      if (g == 0) g = n_;
+      if (g > widest_gap) widest_gap = g, widest = j;
+    }
+    knots.insert(knots.begin() + static_cast<long>(widest) + 1, wrap(knots[widest] + widest_gap / 2, n_));
+    std::sort(knots.begin(), knots.end());
+  }
+
+  // Case 1, second part: the normals at both ends of the span meet each other before either
+  // reaches the contour (the span folds over itself).
+  bool normals_cross_first(const ClosedBSpline& spline, int j, const NormalCorrespondence& start,
+                           const NormalCorrespondence& end) const {
+    if (!start.found || !end.found) return false;
+    double lambda = 0.0, mu = 0.0;
+    if (!intersect_lines(spline.point(j), spline.unit_normal(j), spline.point(j + 1), spline.unit_normal(j + 1), lambda,
+                         mu))
+      return false;
+    return lambda * start.signed_distance > 0.0 && std::abs(lambda) < std::abs(start.signed_distance) &&
+           mu * end.signed_distance > 0.0 && std::abs(mu) < std::abs(end.signed_distance);
+  }
+
+  void consider_break(SpanError& error, const Span& span, int index, double e) const {
+    if (strictly_inside(index, span) && e > error.break_error_px)
+      error.break_location = index, error.break_error_px = e;
+  }
+
+  std::vector<double> distances_to(const ClosedBSpline& spline) const {
+    std::vector<double> distances(points_.size());
+    std::vector<cv::Point2d> polyline;
+    spline.sample(16 * spline.span_count(), polyline);
+    for (std::size_t p = 0; p < points_.size(); ++p) {
+      double best = infinity;
+      for (std::size_t i = 0; i < polyline.size(); ++i)
+        best = std::min(best, distance_to_segment(points_[p], polyline[i], polyline[(i + 1) % polyline.size()]));
+      distances[p] = best;
+    }
+    return distances;
+  }
+
+  const std::vector<cv::Point2d>& points_;
+  const SetupParams& params_;
+  int n_ = 0;
+  int tangent_half_ = 2;
+  double range_px_ = 0.0;
+};
+
+}  // namespace
+
+std::optional<std::string> validate(const SetupParams& params) {
+  if (!(params.accuracy_px > 0.0)) return "accuracy_px must be > 0 px";
+  if (params.max_iterations < 0) return "max_iterations must be >= 0";
+  if (params.min_initial_knots < ClosedBSpline::min_control_points()) return "min_initial_knots must be >= 3";
+  if (!(params.tangent_fraction > 0.0 && params.tangent_fraction < 0.25))
+    return "tangent_fraction must be in (0, 0.25)";
+  if (!(params.correspondence_range_fraction > 0.0)) return "correspondence_range_fraction must be > 0";
+  if (params.samples_per_span < 1) return "samples_per_span must be >= 1";
+  if (!(params.characteristic.k_fraction > 0.0 && params.characteristic.k_fraction < 0.25))
+    return "characteristic.k_fraction must be in (0, 0.25)";
+  if (!(params.characteristic.min_turn_deg >= 0.0 && params.characteristic.min_turn_deg < 180.0))
+    return "characteristic.min_turn_deg must be in [0, 180) degrees";
+  if (!(params.characteristic.min_prominence_deg >= 0.0 && params.characteristic.min_prominence_deg < 180.0))
+    return "characteristic.min_prominence_deg must be in [0, 180) degrees";
+  return std::nullopt;
+}
+
+double max_distance_to_spline(const std::vector<cv::Point2d>& points, const ClosedBSpline& spline,
+                              int samples_per_span) {
+  std::vector<cv::Point2d> polyline;
+  spline.sample(samples_per_span * spline.span_count(), polyline);
+  double worst = 0.0;
+  for (const cv::Point2d& p : points) {
+    double best = infinity;
+    for (std::size_t i = 0; i < polyline.size(); ++i)
+      best = std::min(best, distance_to_segment(p, polyline[i], polyline[(i + 1) % polyline.size()]));
+    worst = std::max(worst, best);
+  }
+  return worst;
+}
+
+SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& params) {
+  SetupResult result;
+  if (const auto problem = validate(params)) {
+    result.reason = "invalid B-spline set-up parameter: " + *problem;
+    return result;
+  }
+  const int k = k_for(contour.point_count(), params.characteristic);
+  const int needed = std::max(grasp::min_points_for_k(k), 4 * params.min_initial_knots);
+  if (contour.point_count() < needed) {
+    result.reason = "the contour has " + std::to_string(contour.point_count()) +
+                    " points; the B-spline set-up needs at least " + std::to_string(needed);
+    return result;
+  }
+  const Fitter fitter(contour, params);
+  std::vector<Span> spans = fitter.initial_spans(contour);
+  result.initial_control_points = static_cast<int>(spans.size());
+  Measurement m = fitter.measure(spans);
+  const auto reached = [&](const Measurement& now) {
+    return std::max(now.accuracy_px, now.normal_error_px) <= params.accuracy_px;
+  };
+  while (!reached(m) && result.iterations < params.max_iterations) {
+    // The failure cases first: a span without correspondences has no break location. A few
+    // passes, since a deletion can expose the next failure.
+    for (int pass = 0; pass < max_deletion_passes && !m.delete_controls.empty(); ++pass) {
+      const int removed = fitter.remove(spans, m.delete_controls);
+      if (removed == 0) break;
+      result.deleted_control_points += removed;
+      m = fitter.measure(spans);
+    }
+    if (reached(m) || fitter.split(spans, m) == 0) break;  // nothing left to split: the contour's resolution
+    ++result.iterations;
+    m = fitter.measure(spans);
+  }
+  result.spline = ClosedBSpline(Fitter::controls(spans));
+  for (const Span& span : spans) result.knots.push_back(span.from);
+  result.accuracy_px = m.accuracy_px;
+  result.normal_error_px = m.normal_error_px;
+  result.accuracy_reached = reached(m);
+  result.ok = true;
+  return result;
+}
+
+}  // namespace agarre::tracking

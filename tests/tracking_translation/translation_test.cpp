@@ -1,0 +1,162 @@
+// Grasp translation (thesis §5.3.2, §5.3.3) against ground truth: the grasp found on one view
+// carried by each method to another view, compared with the grasp points mapped by the true
+// transform. Errors in px; the bounds are about twice the errors measured (docs/tracking.md).
+#include <cstdio>
+#include <vector>
+
+#include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "agarre/tracking/homography_translator.hpp"
+#include "agarre/tracking/moments_translator.hpp"
+#include "scenes.hpp"
+
+namespace agarre::tracking::test {
+
+namespace {
+
+// Translates the grasp found on view `from` of the mask to view `to`; the error against the
+// grasp points mapped by to * from^-1. -1 when the translation fails.
+double translation_error(GraspTranslator& translator, const cv::Mat& mask, const cv::Matx33d& from,
+                         const cv::Matx33d& to, double noise_sigma, int seed) {
+  const vision::ObjectDescription a = view(mask, from, noise_sigma, seed);
+  const vision::ObjectDescription b = view(mask, to, noise_sigma, seed + 1);
+  const grasp::GraspDescription grasp = best_grasp(a);
+  const TranslationResult result = translator.translate(grasp, b);
+  if (!result.ok()) return -1.0;
+  const cv::Matx33d truth = to * from.inv();
+  return point_error({result.grasp->point1(), result.grasp->point2()},
+                     {apply(truth, grasp.point1()), apply(truth, grasp.point2())});
+}
+
+struct Motion {
+  const char* name;
+  cv::Matx33d to;
+};
+
+std::vector<Motion> similarities() {
+  return {{"turn 20 deg", similarity(20, 1.0, {10, -5})},
+          {"turn -35 deg, scale 1.3", similarity(-35, 1.3, {-20, 10})},
+          {"turn 120 deg, scale 0.8", similarity(120, 0.8, {30, 20})},
+          {"turn 200 deg", similarity(200, 1.0, {0, 0})}};
+}
+
+double worst_error(GraspTranslator& translator, const cv::Mat& mask, const std::vector<Motion>& motions,
+                   const cv::Matx33d& from, double noise) {
+  double worst = 0.0;
+  int seed = 10;
+  for (const Motion& motion : motions) {
+    const double e = translation_error(translator, mask, from, motion.to, noise, seed += 2);
+    INFO(translator.name() << ", " << motion.name << ": error " << e << " px");
+    CHECK(e >= 0.0);
+    worst = std::max(worst, e < 0.0 ? 1e9 : e);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("both methods translate a grasp under similarities, with contour noise", "[translation]") {
+  MomentsTranslator moments;
+  HomographyTranslator homography;
+  const cv::Mat mask = plate_mask();
+  const cv::Matx33d from = similarity(0, 1.0, {});
+  // The plate is too symmetric for its skewness to orient Imin: the moments translation takes
+  // the axis's sign by continuity, which holds for turns below 90 deg.
+  const std::vector<Motion> all = similarities();
+  const std::vector<Motion> small_turns(all.begin(), all.begin() + 2);
+  for (double noise : {0.0, 25.0}) {
+    const double e_moments = worst_error(moments, mask, small_turns, from, noise);
+    const double e_homography = worst_error(homography, mask, similarities(), from, noise);
+    std::printf("plate, similarities, noise %.0f: worst error moments (turns < 90 deg) %.2f px, homography %.2f px\n",
+                noise, e_moments, e_homography);
+    CHECK(e_moments < 3.0);
+    CHECK(e_homography < 3.0);
+  }
+}
+
+TEST_CASE("the moments translation by continuity fails beyond a 90 deg turn, and says how it chose", "[translation]") {
+  const cv::Mat mask = plate_mask();
+  const vision::ObjectDescription a = view(mask, similarity(0, 1.0, {}));
+  const grasp::GraspDescription grasp = best_grasp(a);
+  MomentsTranslator moments;
+  const cv::Matx33d turned = similarity(120, 1.0, {});
+  const TranslationResult result = moments.translate(grasp, view(mask, turned));
+  REQUIRE(result.ok());
+  CHECK_THAT(result.note, Catch::Contains("continuity"));
+  CHECK(point_error({result.grasp->point1(), result.grasp->point2()},
+                    {apply(turned, grasp.point1()), apply(turned, grasp.point2())}) > 30.0);
+}
+
+TEST_CASE("on MPEG-7 shapes both translations hold under similarities", "[translation][mpeg7]") {
+  // Shapes skewed along Imin for the moments; shapes with four or more corners for the homography
+  // (apple-1 and Heart-1, smooth, give too_few_corners; apple-1 is isotropic: axes_undefined).
+  MomentsTranslator moments;
+  HomographyTranslator homography;
+  const auto check = [](GraspTranslator& translator, const char* name, double bound) {
+    const cv::Mat mask = mpeg7_mask(name);
+    INFO("MPEG-7 folder (CMake cache variable AGARRE_MPEG7_DIR): " << AGARRE_MPEG7_DIR << ", shape " << name);
+    REQUIRE(!mask.empty());
+    const double e = worst_error(translator, mask, similarities(), similarity(0, 1.0, {}), 25.0);
+    std::printf("%s, similarities, noise 25: worst error %s %.2f px\n", name, std::string(translator.name()).c_str(), e);
+    CHECK(e < bound);
+  };
+  for (const char* name : {"hammer-1", "Bone-1", "spoon-1"}) check(moments, name, 3.0);
+  for (const char* name : {"hammer-1", "Glas-1", "bird-1"}) check(homography, name, 6.0);
+}
+
+TEST_CASE("under perspective tilt the homography holds and the moments translation does not", "[translation]") {
+  MomentsTranslator moments;
+  HomographyTranslator homography;
+  const cv::Mat mask = plate_mask();
+  const cv::Matx33d from = plane_view(0, 0, 0.5);
+  const std::vector<Motion> tilts{{"tilt 40 deg about x", plane_view(40, 0, 0.5)},
+                                  {"tilt 35 deg about y", plane_view(0, 35, 0.55)},
+                                  {"tilt 30 deg about x and y", plane_view(30, 30, 0.5)}};
+  const double e_moments = worst_error(moments, mask, tilts, from, 25.0);
+  const double e_homography = worst_error(homography, mask, tilts, from, 25.0);
+  std::printf("plate, tilted plane, noise 25: worst error moments %.2f px, homography %.2f px\n", e_moments,
+              e_homography);
+  CHECK(e_homography < 8.0);
+  CHECK(e_moments > 2.0 * e_homography);
+}
+
+TEST_CASE("the moments translation refuses nearly isotropic objects with a sentence", "[translation]") {
+  cv::Mat square = cv::Mat::zeros(480, 640, CV_8UC1);
+  cv::rectangle(square, cv::Rect(270, 190, 100, 100), 255, cv::FILLED);
+  const vision::ObjectDescription object = describe(square);
+  const grasp::GraspDescription grasp = best_grasp(object);
+  MomentsTranslator moments;
+  const TranslationResult result = moments.translate(grasp, object);
+  CHECK(result.status == TranslationStatus::axes_undefined);
+  CHECK_THAT(result.reason, Catch::Contains("min_anisotropy"));
+  // The homography has the square's four corners and handles it.
+  HomographyTranslator homography;
+  const vision::ObjectDescription turned = view(square, similarity(10, 1.0, {5, 5}));
+  const TranslationResult by_homography = homography.translate(grasp, turned);
+  REQUIRE(by_homography.ok());
+  const cv::Matx33d truth = similarity(10, 1.0, {5, 5});
+  CHECK(point_error({by_homography.grasp->point1(), by_homography.grasp->point2()},
+                    {apply(truth, grasp.point1()), apply(truth, grasp.point2())}) < 3.0);
+}
+
+TEST_CASE("the homography translation says why when a contour has no corners", "[translation]") {
+  cv::Mat disk = cv::Mat::zeros(480, 640, CV_8UC1);
+  cv::circle(disk, cv::Point(320, 240), 80, 255, cv::FILLED);
+  const vision::ObjectDescription object = describe(disk);
+  HomographyTranslator homography;
+  const TranslationResult result = homography.translate(best_grasp(object), object);
+  CHECK(result.status == TranslationStatus::too_few_corners);
+  CHECK_THAT(result.reason, Catch::Contains("curvature peaks"));
+}
+
+TEST_CASE("translator parameters out of range are refused naming the parameter", "[translation]") {
+  HomographyTranslationParams h;
+  h.corner_count = 3;
+  CHECK_THROWS_WITH(HomographyTranslator(h), Catch::Contains("corner_count"));
+  MomentsTranslationParams m;
+  m.min_anisotropy = 1.5;
+  CHECK_THROWS_WITH(MomentsTranslator(m), Catch::Contains("min_anisotropy"));
+}
+
+}  // namespace agarre::tracking::test
