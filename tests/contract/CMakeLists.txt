@@ -40,6 +40,12 @@ if(AGARRE_WITH_GRASP AND TARGET agarre_grasp)
   agarre_add_contract_test(agarre_grasp)
 endif()
 
+if(AGARRE_WITH_TRACKING AND TARGET agarre_tracking)
+  # The tracking components need no files (empty calibration: the simulated head); with absent
+  # inputs they write nothing.
+  agarre_add_contract_test(agarre_tracking)
+endif()
+
 # Each check of the kit, shown to fail on a fixture that breaks its rule.
 function(agarre_expect_contract_failure name fixture test_spec expected)
   add_test(NAME "contract kit: ${name}"

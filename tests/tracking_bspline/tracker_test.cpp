@@ -30,7 +30,7 @@ struct SequenceResult {
 
 // The shape drawn at its true pose in every frame, tracked from the spline set up on frame 0.
 SequenceResult run_sequence(const ClosedBSpline& shape, const Similarity& per_frame, int frames, int object,
-                            int background, double noise_sigma, TrackerParams params = {}) {
+                            int background, double noise_sigma, BSplineTrackerParams params = {}) {
   const SetupResult setup = set_up_bspline(test::describe(test::render(shape, image_size, 255, 0)).external());
   REQUIRE(setup.ok);
   const SplineSampling sampling{100, 4};
@@ -97,7 +97,7 @@ TEST_CASE("the tracker learns the edge polarity, or keeps the one it is given", 
   CHECK(tracker.edge_sign() == 1);  // grey rises going into the light object
 
   // Told the wrong polarity, the tracker finds no edge of that sign and fails.
-  TrackerParams wrong;
+  BSplineTrackerParams wrong;
   wrong.polarity = EdgePolarity::light_to_dark;
   BSplineTracker misled(wrong);
   misled.reset(setup.spline);
@@ -137,7 +137,7 @@ TEST_CASE("the tracker reports what is wrong and leaves the spline in place", "[
   CHECK_THAT(r.reason, Catch::Contains("too few edges"));
   CHECK(test::max_control_distance(tracker.spline(), shape) == 0.0);
 
-  TrackerParams bad;
+  BSplineTrackerParams bad;
   bad.search_length_px = 0.0;
   CHECK_THROWS_WITH(BSplineTracker(bad), Catch::Contains("search_length_px must be in [1, 200] px"));
 }

@@ -33,7 +33,7 @@ void require(bool condition, const char* message) {
 
 }  // namespace
 
-BSplineTracker::BSplineTracker(TrackerParams params) : params_(params) {
+BSplineTracker::BSplineTracker(BSplineTrackerParams params) : params_(params) {
   require(params_.samples >= 8, "B-spline tracker: samples must be >= 8");
   require(params_.search_length_px >= 1.0 && params_.search_length_px <= 200.0,
           "B-spline tracker: search_length_px must be in [1, 200] px");

@@ -21,7 +21,7 @@ enum class EdgePolarity {
   light_to_dark,     // grey level falls going into the object (a dark object)
 };
 
-struct TrackerParams {
+struct BSplineTrackerParams {
   int samples = 100;              // measurement points on the spline, at s = i / samples
   double search_length_px = 12.0;  // searched on each side of the spline along the normal
   int iterations = 3;             // search + fit rounds per image
@@ -47,12 +47,12 @@ struct TrackResult {
 class BSplineTracker final {
  public:
   // Throws std::invalid_argument naming the parameter when a value is out of range.
-  explicit BSplineTracker(TrackerParams params = {});
+  explicit BSplineTracker(BSplineTrackerParams params = {});
 
   // The spline's pose in the previous image (e.g. set_up_bspline() on its contour).
   void reset(ClosedBSpline spline);
   const ClosedBSpline& spline() const { return spline_; }
-  const TrackerParams& params() const { return params_; }
+  const BSplineTrackerParams& params() const { return params_; }
   // Sign of the inward grey-level step: +1 rising, -1 falling, 0 not yet known.
   int edge_sign() const { return edge_sign_; }
 
@@ -63,7 +63,7 @@ class BSplineTracker final {
   // Fills measurements_ from the edges along the normals; returns how many were found.
   int measure(const cv::Mat& grey);
 
-  TrackerParams params_;
+  BSplineTrackerParams params_;
   ClosedBSpline spline_;
   int edge_sign_ = 0;
   // Reused between calls.

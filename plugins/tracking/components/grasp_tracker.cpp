@@ -1,0 +1,144 @@
+// tracking.grasp_tracker: the grasp search and tracking filter (thesis §5.4, algorithm 5.2).
+//
+//            +-------------------------+
+//   object ->|  tracking.grasp_tracker |--> grasp, status
+//            +-------------------------+
+// On the first object (or when nothing is tracked) a grasp is searched; on each later object
+// the last grasp is translated and evaluated, then the tracking window, then a new search, and
+// as a last resort the last grasp is kept as unstable. The grasp carries its evaluation on this
+// object. No object, no outputs. `lost` is raised once when a tracked grasp becomes unstable or
+// none.
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "agarre/failure_log.hpp"
+#include "agarre/grasp/port_types.hpp"
+#include "agarre/plugin.hpp"
+#include "agarre/tracking/grasp_tracker.hpp"
+#include "agarre/vision/port_types.hpp"
+#include "search_parameters.hpp"
+#include "translator_choice.hpp"
+
+namespace agarre::tracking {
+namespace {
+
+PointFilterMode filter_mode(const std::string& name) {
+  if (name == "exponential") return PointFilterMode::exponential;
+  if (name == "moving_average") return PointFilterMode::moving_average;
+  if (name == "kalman") return PointFilterMode::kalman;
+  return PointFilterMode::none;
+}
+
+class GraspTrackerComponent final : public Component {
+ public:
+  GraspTrackerComponent() {
+    declare_parameter("translation", translation_, std::string("moments"), kTranslationDoc).one_of(translation_names());
+    declare_parameter("evaluation_tolerance", params_.evaluation_tolerance, 1,
+                      "Tests of the five (alpha1, alpha2, beta1, beta2, gamma) a translated grasp may fail and still be "
+                      "kept")
+        .range(0, 5)
+        .units("tests");
+    declare_parameter("window_size", params_.window_size, 10,
+                      "Grasps kept in the tracking window, tried from the most recent back when the last one fails")
+        .range(1, 1000)
+        .units("grasps");
+    declare_parameter("smoothing", smoothing_, std::string("none"),
+                      "Filter on the grasp points over the recent history (thesis §7.3): none, exponential, "
+                      "moving_average or kalman (constant velocity, also predicts)")
+        .one_of({"none", "exponential", "moving_average", "kalman"});
+    PointFilterParams& filter = params_.filter;
+    declare_parameter("exponential_weight", filter.exponential_weight, 0.5,
+                      "smoothing=exponential: weight of the new grasp point against the smoothed one")
+        .range(1e-6, 1.0);
+    declare_parameter("average_length", filter.average_length, 5, "smoothing=moving_average: grasp points averaged")
+        .range(1, 1000)
+        .units("steps");
+    declare_parameter("kalman_acceleration_px", filter.kalman_acceleration_px, 1.0,
+                      "smoothing=kalman: standard deviation of the unmodelled acceleration of a grasp point")
+        .range(1e-6, 1e4)
+        .units("px/step^2");
+    declare_parameter("kalman_measurement_px", filter.kalman_measurement_px, 2.0,
+                      "smoothing=kalman: standard deviation of a measured grasp point")
+        .range(1e-6, 1e4)
+        .units("px");
+    grasp::declare_search_parameters([this](auto&&... a) -> ParamSpec& { return declare_parameter(a...); }, search_);
+  }
+
+  Status configure() override {
+    if (auto error = search_.resolve()) return Status::refuse(*error);
+    params_.search = search_.params;
+    params_.filter.mode = filter_mode(smoothing_);
+    try {
+      tracker_ = std::make_unique<GraspTracker>(params_, make_translator(translation_));
+    } catch (const std::invalid_argument& e) {
+      return Status::refuse(e.what());
+    }
+    return Status::success();
+  }
+
+  Status start() override {
+    tracker_->reset();
+    holding_ = false;
+    return Status::success();
+  }
+
+  void step(const StepContext& ctx) override {
+    const vision::ObjectDescription* object = object_.get();
+    if (object == nullptr) return;  // nothing seen: no news, the window is kept
+    const double time_s = object_.stamp().time_s;
+    const TrackingOutput& out = tracker_->step(*object);
+    std::string& line = status_.write_at(time_s);
+    line.assign(to_string(out.status));
+    line += ": " + out.reason;
+    if (out.grasp) write_grasp(out, time_s);
+
+    const bool holding = out.status == TrackingStatus::new_grasp || out.status == TrackingStatus::tracked ||
+                         out.status == TrackingStatus::recovered_from_window;
+    if (holding_ && !holding) ctx.raise(signal::lost, line);
+    holding_ = holding;
+    if (holding) {
+      failures_.succeeded();
+    } else {
+      failures_.failed(std::string(to_string(out.status)));
+    }
+  }
+
+ private:
+  void write_grasp(const TrackingOutput& out, double time_s) {
+    grasp::GraspEvaluation evaluation;  // unstable without a translation: not evaluated on this object
+    evaluation.feasible = false;
+    evaluation.failing = 5;
+    if (out.evaluation) evaluation = *out.evaluation;
+    grasp::SelectedGrasp& g = grasp_.write_at(time_s);
+    grasp::summarize(*out.grasp, evaluation, g);
+    g.point1 = out.point1;  // the smoothed points; the grasp's own with smoothing=none
+    g.point2 = out.point2;
+  }
+
+  Input<vision::ObjectDescription>& object_ =
+      declare_input<vision::ObjectDescription>("object", "The object of this image of the sequence: contours and moments");
+  Output<grasp::SelectedGrasp>& grasp_ = declare_output<grasp::SelectedGrasp>(
+      "grasp",
+      "The tracked grasp on this object with its evaluation (unstable: the last grasp, failing); points smoothed "
+      "when smoothing is on; absent when the status is none");
+  Output<std::string>& status_ = declare_output<std::string>(
+      "status", "new, tracked, recovered_from_window, unstable or none, then ': ' and a sentence");
+
+  TrackerParams params_;
+  grasp::SearchParameterValues search_;
+  std::string translation_;
+  std::string smoothing_;
+  std::unique_ptr<GraspTracker> tracker_;
+  bool holding_ = false;  // the last object had a stable grasp: `lost` is raised once per loss
+  FailureLog failures_{*this};
+};
+
+}  // namespace
+}  // namespace agarre::tracking
+
+AGARRE_COMPONENT(agarre::tracking::GraspTrackerComponent, "tracking.grasp_tracker",
+                 "Grasp search and tracking along a sequence of objects (thesis §5.4, algorithm 5.2): translated, "
+                 "recovered from the tracking window, searched again, or kept as unstable.")
