@@ -1,5 +1,7 @@
 #include "test_support.hpp"
 
+#include <catch2/catch.hpp>
+
 #include <filesystem>
 #include <fstream>
 
@@ -43,6 +45,23 @@ Loaded load_file(const std::string& path, const std::vector<ParamOverride>& over
   l.host->add_search_path(plugin_dir());
   l.task = Task::from_file(path, *l.host, overrides, l.diags);
   return l;
+}
+
+RunResult run_source_task(const std::string& file, const std::vector<ParamOverride>& overrides,
+                          std::optional<std::uint64_t> cycles) {
+  auto loaded = load_file(source_dir() + "/tasks/" + file, overrides);
+  INFO(loaded.errors());
+  REQUIRE(loaded.task);
+  if (cycles) loaded.task->settings().cycles = cycles;
+  Executor ex(*loaded.task);
+  return ex.run();
+}
+
+std::size_t index_entries(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty() && line[0] != '#';
+  return n;
 }
 
 std::string write_file(const std::string& path, const std::string& text) {

@@ -2,7 +2,9 @@
 // plugins, and look at the diagnostics.
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <string>
@@ -45,6 +47,13 @@ const T* output_value(const Task& task, std::string_view path, std::string_view 
   const auto* typed = static_cast<const Output<T>*>(out);
   return typed->present() ? &typed->last() : nullptr;
 }
+
+// Loads tasks/<file> of the source tree with the overrides, runs it to its end (or for `cycles`
+// cycles) and returns the report; a task that does not load fails the test with its errors.
+RunResult run_source_task(const std::string& file, const std::vector<ParamOverride>& overrides,
+                          std::optional<std::uint64_t> cycles = std::nullopt);
+// The entries of an index such as a frame writer's times.txt: lines neither empty nor comments.
+std::size_t index_entries(const std::string& path);
 
 // Writes `text` to `path` (creating folders); returns `path`.
 std::string write_file(const std::string& path, const std::string& text);
