@@ -29,3 +29,13 @@ endif()
 if(AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
   add_subdirectory(grasp)
 endif()
+
+# The tracking package's benchmarks (translation methods, stereo, B-spline set-up and tracker).
+if(AGARRE_WITH_TRACKING AND AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
+  add_subdirectory(tracking)
+endif()
+
+# The control package's benchmarks (control-law step against ViSP, target generator).
+if(AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION)
+  add_subdirectory(control)
+endif()

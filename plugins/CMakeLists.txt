@@ -9,7 +9,12 @@ endif()
 if(AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
   add_subdirectory(grasp)
 endif()
-# The tracking package (issue 5) is work in progress: built only on request until it is done.
+# The tracking package (thesis §4.4, §5.3, §5.4) builds on the grasp package.
 if(AGARRE_WITH_TRACKING AND AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
   add_subdirectory(tracking)
+endif()
+# The control package (issue 6: target generation, visual-servoing control law) is work in
+# progress: built only on request until it is done.
+if(AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION)
+  add_subdirectory(control)
 endif()

@@ -49,6 +49,7 @@
   <connect from="left_perception.object" to="left_objects.object"/>
   <connect from="left_objects.image" to="left_grasp.image"/>
   <connect from="tracker.grasp" to="left_grasp.grasp"/>
+  <connect from="tracker.status" to="left_grasp.status"/>
 
   <component id="right_objects" type="vision.annotate_objects">
     <param name="caption" value="false"/>  <!-- the grasp layer writes its own -->
@@ -58,6 +59,7 @@
   <connect from="right_perception.object" to="right_objects.object"/>
   <connect from="right_objects.image" to="right_grasp.image"/>
   <connect from="stereo.grasp" to="right_grasp.grasp"/>
+  <connect from="stereo.status" to="right_grasp.status"/>
 
   <component id="stereo_view" type="vision.side_by_side"/>
   <connect from="left_grasp.image" to="stereo_view.left"/>

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/imgproc.hpp>
 
+#include "agarre/tracking/bspline_translator.hpp"
 #include "agarre/tracking/grasp_tracker.hpp"
 #include "agarre/tracking/homography_translator.hpp"
 #include "agarre/tracking/moments_translator.hpp"
@@ -45,12 +46,12 @@ void tracking_step(benchmark::State& state) {
   params.search = search_params();
   tracking::GraspTracker tracker(params, std::make_unique<Translator>());
   tracker.step(first);
+  bool odd = true;
   for (auto _ : state) {
     // Alternate so that each step is a real translation between two different objects.
-    benchmark::DoNotOptimize(tracker.step(next).status);
-    benchmark::DoNotOptimize(tracker.step(first).status);
+    benchmark::DoNotOptimize(tracker.step(odd ? next : first).status);
+    odd = !odd;
   }
-  state.SetItemsProcessed(2 * state.iterations());
   state.counters["contour_points"] = first.external().point_count();
 }
 
@@ -85,8 +86,11 @@ void stereo_translation(benchmark::State& state) {
 
 BENCHMARK(tracking_step<tracking::MomentsTranslator>)->Name("tracking_step/moments")->Unit(benchmark::kMicrosecond);
 BENCHMARK(tracking_step<tracking::HomographyTranslator>)->Name("tracking_step/homography")->Unit(benchmark::kMicrosecond);
+BENCHMARK(tracking_step<tracking::BSplineTranslator>)->Name("tracking_step/bspline")->Unit(benchmark::kMicrosecond);
 BENCHMARK(translation_only<tracking::MomentsTranslator>)->Name("translate/moments")->Unit(benchmark::kMicrosecond);
 BENCHMARK(translation_only<tracking::HomographyTranslator>)->Name("translate/homography")->Unit(benchmark::kMicrosecond);
+BENCHMARK(translation_only<tracking::BSplineTranslator>)->Name("translate/bspline")->Unit(benchmark::kMicrosecond);
 BENCHMARK(stereo_translation<tracking::MomentsTranslator>)->Name("stereo/moments")->Unit(benchmark::kMicrosecond);
 BENCHMARK(stereo_translation<tracking::HomographyTranslator>)->Name("stereo/homography")->Unit(benchmark::kMicrosecond);
+BENCHMARK(stereo_translation<tracking::BSplineTranslator>)->Name("stereo/bspline")->Unit(benchmark::kMicrosecond);
 BENCHMARK_MAIN();

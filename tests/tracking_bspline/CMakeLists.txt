@@ -14,6 +14,7 @@ add_executable(agarre_tracking_bspline_tests
 )
 target_link_libraries(agarre_tracking_bspline_tests PRIVATE
   agarre::tracking_bspline opencv_imgcodecs opencv_imgproc Catch2::Catch2)
-target_compile_definitions(agarre_tracking_bspline_tests PRIVATE AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
+target_compile_definitions(agarre_tracking_bspline_tests PRIVATE AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}"
+  AGARRE_TRACKING_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 agarre_set_warnings(agarre_tracking_bspline_tests)
 catch_discover_tests(agarre_tracking_bspline_tests TEST_PREFIX "tracking bspline: ")

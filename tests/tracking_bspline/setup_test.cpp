@@ -1,7 +1,10 @@
 // The automatic set-up of §4.4.2 on contours produced from reference splines (the §4.4.4
 // benchmark) and on MPEG-7 silhouettes, for several desired accuracies.
 #include <catch2/catch.hpp>
+#include <opencv2/imgproc.hpp>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "agarre/tracking/bspline_setup.hpp"
@@ -71,6 +74,38 @@ TEST_CASE("set-up reaches the desired accuracy on MPEG-7 silhouettes", "[setup][
       INFO(name << " (" << contour.point_count() << " points), desired accuracy " << accuracy_px << " px");
       check(fit(contour, accuracy_px, 10), contour, accuracy_px);
     }
+  }
+}
+
+TEST_CASE("set-up fits a plate whose corner tangents meet far outside an edge", "[setup]") {
+  // A contour from the synthetic stereo sequence: the chords across the two corners of its lower
+  // edge meet 40 px below it; taken as a control point, that intersection made a span the
+  // refinement could not repair (each split was deleted by the failure cases) and the set-up
+  // ended 28 px off. Such intersections are now refused (Fitter::tangent_intersection).
+  std::ifstream file(std::string(AGARRE_TRACKING_TEST_DATA) + "/stereo_plate_contour.txt");
+  REQUIRE(file);
+  vision::Contour contour;
+  std::string line;
+  while (std::getline(file, line)) {
+    double u = 0.0, v = 0.0;
+    if (!line.empty() && line[0] != '#' && std::istringstream(line) >> u >> v) contour.points.emplace_back(u, v);
+  }
+  REQUIRE(contour.point_count() == 421);
+  for (double accuracy_px : {1.0, 2.0, 3.0}) {
+    INFO("desired accuracy " << accuracy_px << " px");
+    check(fit(contour, accuracy_px), contour, accuracy_px);
+  }
+  // And a plate drawn at several angles.
+  for (const double angle_deg : {0.0, 5.0, 33.0}) {
+    cv::Mat grey(480, 640, CV_8UC1, cv::Scalar(20));
+    cv::Point2f corners[4];
+    cv::RotatedRect(cv::Point2f(400, 260), cv::Size2f(80, 130), static_cast<float>(angle_deg)).points(corners);
+    cv::fillConvexPoly(grey, std::vector<cv::Point>(corners, corners + 4), cv::Scalar(220), cv::LINE_AA);
+    const vision::Contour drawn = test::describe(grey).external();
+    INFO("plate turned " << angle_deg << " deg");
+    const SetupResult result = fit(drawn, 1.0);
+    check(result, drawn, 1.0);
+    CHECK(result.spline.control_point_count() <= 32);  // 8 to 27 measured
   }
 }
 

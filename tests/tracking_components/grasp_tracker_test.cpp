@@ -64,7 +64,7 @@ double follow_plate(Rig& rig, int steps, std::vector<std::string>& statuses) {
 }  // namespace
 
 TEST_CASE("a plate moved by known similarities is tracked and the grasp follows it", "[grasp_tracker]") {
-  for (const char* translation : {"moments", "homography"}) {
+  for (const char* translation : {"moments", "homography", "bspline"}) {
     Rig rig("tracking.grasp_tracker", kWiring, {{"translation", translation}});
     std::vector<std::string> statuses;
     const double worst_px = follow_plate(rig, 6, statuses);
@@ -171,4 +171,5 @@ TEST_CASE("bad grasp tracker parameters are refused with the parameter's name", 
   CHECK_THAT(refusal("tracking.grasp_tracker", "smoothing", "median"), Catch::Contains("median"));
   CHECK_THAT(refusal("tracking.grasp_tracker", "min_opening_px", "2000"), Catch::Contains("max_opening_px"));
   CHECK(refusal("tracking.grasp_tracker", "translation", "homography").empty());
+  CHECK(refusal("tracking.grasp_tracker", "translation", "bspline").empty());
 }

@@ -37,7 +37,7 @@ TEST_CASE("the left grasp is translated to the right image and reconstructed at 
   const vision::ObjectDescription left = plate(left_centre, 20.0), right = plate(right_centre, 20.0);
   const grasp::SelectedGrasp left_grasp = search(left);
 
-  for (const char* translation : {"moments", "homography"}) {
+  for (const char* translation : {"moments", "homography", "bspline"}) {
     INFO(translation);
     Rig rig("tracking.stereo_translate", kWiring, {{"translation", translation}});
     rig.feed().object = left;
@@ -98,7 +98,8 @@ TEST_CASE("bad stereo translation parameters are refused with the parameter's na
   CHECK_THAT(refusal("tracking.stereo_translate", "calibration", "/nonexistent/head.xml"),
              Catch::Contains("calibration") && Catch::Contains("/nonexistent/head.xml"));
   CHECK_THAT(refusal("tracking.stereo_translate", "reference_side", "middle"), Catch::Contains("middle"));
-  CHECK_THAT(refusal("tracking.stereo_translate", "translation", "bspline"), Catch::Contains("bspline"));
+  CHECK_THAT(refusal("tracking.stereo_translate", "translation", "affine"), Catch::Contains("affine"));
+  CHECK(refusal("tracking.stereo_translate", "translation", "bspline").empty());
   const std::string sim = agarre::test::source_dir() + "/plugins/vision/camera/data/sim_stereo_head.xml";
   CHECK(refusal("tracking.stereo_translate", "calibration", sim).empty());
 }

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "agarre/tracking/bspline_translator.hpp"
 #include "agarre/tracking/homography_translator.hpp"
 #include "agarre/tracking/moments_translator.hpp"
 #include "agarre/tracking/stereo_translation.hpp"
@@ -71,7 +72,9 @@ TEST_CASE("stereo: the left grasp translated to the right image and reconstructe
   const cv::Matx33d right_from_left = s.right_from_silhouette * s.left_from_silhouette.inv();
   MomentsTranslator moments;
   HomographyTranslator homography;
-  for (GraspTranslator* translator : {static_cast<GraspTranslator*>(&moments), static_cast<GraspTranslator*>(&homography)}) {
+  BSplineTranslator bspline;
+  for (GraspTranslator* translator : {static_cast<GraspTranslator*>(&moments), static_cast<GraspTranslator*>(&homography),
+                                      static_cast<GraspTranslator*>(&bspline)}) {
     INFO(translator->name());
     const StereoGrasp stereo = translate_stereo(*translator, s.head, vision::CameraSide::left, left_grasp, s.right);
     REQUIRE(stereo.other.ok());

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "agarre/tracking/bspline_translator.hpp"
 #include "agarre/tracking/grasp_tracker.hpp"
 #include "agarre/tracking/homography_translator.hpp"
 #include "agarre/tracking/moments_translator.hpp"
@@ -136,11 +137,13 @@ TEST_CASE("tracker parameters out of range are refused naming the parameter", "[
   CHECK_THROWS_WITH(GraspTracker(tracker_params(), nullptr), Catch::Contains("translator"));
 }
 
-TEST_CASE("a long noisy sequence: the grasp survives with both translations", "[tracker][sequence]") {
-  for (int method = 0; method < 2; ++method) {
+TEST_CASE("a long noisy sequence: the grasp survives with each translation", "[tracker][sequence]") {
+  enum Method { moments, homography, bspline };
+  for (const Method method : {moments, homography, bspline}) {
     std::unique_ptr<GraspTranslator> translator;
-    if (method == 0) translator = std::make_unique<MomentsTranslator>();
-    else translator = std::make_unique<HomographyTranslator>();
+    if (method == moments) translator = std::make_unique<MomentsTranslator>();
+    else if (method == homography) translator = std::make_unique<HomographyTranslator>();
+    else translator = std::make_unique<BSplineTranslator>();
     const std::string name(translator->name());
     GraspTracker tracker(tracker_params(), std::move(translator));
     const TrackingOutput& first = tracker.step(plate_at(0, {}, 25.0, 100));
@@ -167,8 +170,9 @@ TEST_CASE("a long noisy sequence: the grasp survives with both translations", "[
                 "while the first grasp lasted %.2f px\n",
                 frames, name.c_str(), kept, searched, worst);
     CHECK(kept >= frames - 4);
-    // Consecutive homographies accumulate the error of each (thesis tables 5.11, 5.12).
-    CHECK(worst < (method == 0 ? 4.0 : 16.0));
+    // Consecutive homographies accumulate the error of each (thesis tables 5.11, 5.12); so do
+    // consecutive spline registrations, less.
+    CHECK(worst < (method == homography ? 16.0 : method == bspline ? 10.0 : 4.0));
   }
 }
 

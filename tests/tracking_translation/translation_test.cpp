@@ -1,12 +1,14 @@
-// Grasp translation (thesis §5.3.2, §5.3.3) against ground truth: the grasp found on one view
+// Grasp translation (thesis §5.3.1, §5.3.2, §5.3.3) against ground truth: the grasp found on one view
 // carried by each method to another view, compared with the grasp points mapped by the true
 // transform. Errors in px; the bounds are about twice the errors measured (docs/tracking.md).
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "agarre/tracking/bspline_translator.hpp"
 #include "agarre/tracking/homography_translator.hpp"
 #include "agarre/tracking/moments_translator.hpp"
 #include "scenes.hpp"
@@ -14,6 +16,8 @@
 namespace agarre::tracking::test {
 
 namespace {
+
+std::string last_failure;  // the reason of the last failed translation, for the report
 
 // Translates the grasp found on view `from` of the mask to view `to`; the error against the
 // grasp points mapped by to * from^-1. -1 when the translation fails.
@@ -23,7 +27,10 @@ double translation_error(GraspTranslator& translator, const cv::Mat& mask, const
   const vision::ObjectDescription b = view(mask, to, noise_sigma, seed + 1);
   const grasp::GraspDescription grasp = best_grasp(a);
   const TranslationResult result = translator.translate(grasp, b);
-  if (!result.ok()) return -1.0;
+  if (!result.ok()) {
+    last_failure = result.reason;
+    return -1.0;
+  }
   const cv::Matx33d truth = to * from.inv();
   return point_error({result.grasp->point1(), result.grasp->point2()},
                      {apply(truth, grasp.point1()), apply(truth, grasp.point2())});
@@ -48,7 +55,7 @@ double worst_error(GraspTranslator& translator, const cv::Mat& mask, const std::
   for (const Motion& motion : motions) {
     const double e = translation_error(translator, mask, from, motion.to, noise, seed += 2);
     INFO(translator.name() << ", " << motion.name << ": error " << e << " px");
-    CHECK(e >= 0.0);
+    if (e < 0.0) FAIL_CHECK(translator.name() << ", " << motion.name << ": " << last_failure);
     worst = std::max(worst, e < 0.0 ? 1e9 : e);
   }
   return worst;
@@ -56,9 +63,10 @@ double worst_error(GraspTranslator& translator, const cv::Mat& mask, const std::
 
 }  // namespace
 
-TEST_CASE("both methods translate a grasp under similarities, with contour noise", "[translation]") {
+TEST_CASE("the three methods translate a grasp under similarities, with contour noise", "[translation]") {
   MomentsTranslator moments;
   HomographyTranslator homography;
+  BSplineTranslator bspline;
   const cv::Mat mask = plate_mask();
   const cv::Matx33d from = similarity(0, 1.0, {});
   // The plate is too symmetric for its skewness to orient Imin: the moments translation takes
@@ -68,10 +76,12 @@ TEST_CASE("both methods translate a grasp under similarities, with contour noise
   for (double noise : {0.0, 25.0}) {
     const double e_moments = worst_error(moments, mask, small_turns, from, noise);
     const double e_homography = worst_error(homography, mask, similarities(), from, noise);
-    std::printf("plate, similarities, noise %.0f: worst error moments (turns < 90 deg) %.2f px, homography %.2f px\n",
-                noise, e_moments, e_homography);
+    const double e_bspline = worst_error(bspline, mask, similarities(), from, noise);
+    std::printf("plate, similarities, noise %.0f: worst error moments (turns < 90 deg) %.2f px, homography %.2f px, "
+                "bspline %.2f px\n", noise, e_moments, e_homography, e_bspline);
     CHECK(e_moments < 3.0);
     CHECK(e_homography < 3.0);
+    CHECK(e_bspline < 3.0);
   }
 }
 
@@ -88,11 +98,13 @@ TEST_CASE("the moments translation by continuity fails beyond a 90 deg turn, and
                     {apply(turned, grasp.point1()), apply(turned, grasp.point2())}) > 30.0);
 }
 
-TEST_CASE("on MPEG-7 shapes both translations hold under similarities", "[translation][mpeg7]") {
+TEST_CASE("on MPEG-7 shapes the three translations hold under similarities", "[translation][mpeg7]") {
   // Shapes skewed along Imin for the moments; shapes with four or more corners for the homography
-  // (apple-1 and Heart-1, smooth, give too_few_corners; apple-1 is isotropic: axes_undefined).
+  // (apple-1 and Heart-1, smooth, give too_few_corners; apple-1 is isotropic: axes_undefined);
+  // any shape for the B-spline, smooth ones included.
   MomentsTranslator moments;
   HomographyTranslator homography;
+  BSplineTranslator bspline;
   const auto check = [](GraspTranslator& translator, const char* name, double bound) {
     const cv::Mat mask = mpeg7_mask(name);
     INFO("MPEG-7 folder (CMake cache variable AGARRE_MPEG7_DIR): " << AGARRE_MPEG7_DIR << ", shape " << name);
@@ -103,11 +115,15 @@ TEST_CASE("on MPEG-7 shapes both translations hold under similarities", "[transl
   };
   for (const char* name : {"hammer-1", "Bone-1", "spoon-1"}) check(moments, name, 3.0);
   for (const char* name : {"hammer-1", "Glas-1", "bird-1"}) check(homography, name, 6.0);
+  for (const char* name : {"hammer-1", "Heart-1", "apple-1", "bird-1", "Glas-1"}) check(bspline, name, 4.0);
 }
 
-TEST_CASE("under perspective tilt the homography holds and the moments translation does not", "[translation]") {
+TEST_CASE("under perspective tilt the homography holds and the 4-d.o.f. translations do not", "[translation]") {
   MomentsTranslator moments;
   HomographyTranslator homography;
+  BSplineTranslationParams tolerant;
+  tolerant.max_rms_residual_px = 50.0;  // to measure its error instead of refusing the fit
+  BSplineTranslator bspline(tolerant);
   const cv::Mat mask = plate_mask();
   const cv::Matx33d from = plane_view(0, 0, 0.5);
   const std::vector<Motion> tilts{{"tilt 40 deg about x", plane_view(40, 0, 0.5)},
@@ -115,10 +131,53 @@ TEST_CASE("under perspective tilt the homography holds and the moments translati
                                   {"tilt 30 deg about x and y", plane_view(30, 30, 0.5)}};
   const double e_moments = worst_error(moments, mask, tilts, from, 25.0);
   const double e_homography = worst_error(homography, mask, tilts, from, 25.0);
-  std::printf("plate, tilted plane, noise 25: worst error moments %.2f px, homography %.2f px\n", e_moments,
-              e_homography);
+  const double e_bspline = worst_error(bspline, mask, tilts, from, 25.0);
+  std::printf("plate, tilted plane, noise 25: worst error moments %.2f px, homography %.2f px, bspline %.2f px\n",
+              e_moments, e_homography, e_bspline);
   CHECK(e_homography < 8.0);
   CHECK(e_moments > 2.0 * e_homography);
+  CHECK(e_bspline > 1.5 * e_homography);
+}
+
+TEST_CASE("the B-spline translation refuses a view in perspective it cannot fit, with a sentence", "[translation]") {
+  const cv::Mat mask = plate_mask();
+  const vision::ObjectDescription a = view(mask, plane_view(0, 0, 0.5));
+  BSplineTranslationParams strict;
+  strict.max_rms_residual_px = 0.5;
+  BSplineTranslator bspline(strict);
+  const TranslationResult result = bspline.translate(best_grasp(a), view(mask, plane_view(45, 0, 0.5)));
+  CHECK(result.status == TranslationStatus::spline_failed);
+  CHECK_THAT(result.reason, Catch::Contains("max_rms_residual_px"));
+}
+
+TEST_CASE("the B-spline translation refuses a spline that does not describe the old contour", "[translation]") {
+  // The spline is set up to 1 px; asking for less than the contour's own resolution makes the
+  // set-up fall short, and grasp points carried on such a spline would be off by as much.
+  const cv::Mat mask = plate_mask();
+  const vision::ObjectDescription a = view(mask, similarity(0, 1.0, {}), 25.0, 16);
+  BSplineTranslationParams strict;
+  strict.max_setup_error_px = 0.05;
+  BSplineTranslator bspline(strict);
+  const TranslationResult result = bspline.translate(best_grasp(a), view(mask, similarity(20, 1.0, {}), 25.0, 17));
+  CHECK(result.status == TranslationStatus::spline_failed);
+  CHECK_THAT(result.reason, Catch::Contains("max_setup_error_px"));
+}
+
+TEST_CASE("the B-spline translation handles a disk, which has no corners and no axes", "[translation]") {
+  cv::Mat disk = cv::Mat::zeros(480, 640, CV_8UC1);
+  cv::circle(disk, cv::Point(320, 240), 80, 255, cv::FILLED);
+  const vision::ObjectDescription object = describe(disk);
+  const grasp::GraspDescription grasp = best_grasp(object);
+  const cv::Matx33d moved = similarity(0, 1.2, {40, -25});
+  BSplineTranslator bspline;
+  const TranslationResult result = bspline.translate(grasp, view(disk, moved, 25.0, 3));
+  REQUIRE(result.ok());
+  // A disk's rotation is unobservable: only the points' distance to the truth along the circle
+  // is arbitrary, their distance to the centre is not; the grasp stays a diameter.
+  const cv::Point2d centre = apply(moved, {320, 240});
+  for (const cv::Point2d p : {result.grasp->point1(), result.grasp->point2()})
+    CHECK(std::abs(cv::norm(p - centre) - 96.0) < 2.5);
+  CHECK(cv::norm(result.grasp->point1() - result.grasp->point2()) > 185.0);
 }
 
 TEST_CASE("the moments translation refuses nearly isotropic objects with a sentence", "[translation]") {
@@ -157,6 +216,12 @@ TEST_CASE("translator parameters out of range are refused naming the parameter",
   MomentsTranslationParams m;
   m.min_anisotropy = 1.5;
   CHECK_THROWS_WITH(MomentsTranslator(m), Catch::Contains("min_anisotropy"));
+  BSplineTranslationParams b;
+  b.registration.samples = 2;
+  CHECK_THROWS_WITH(BSplineTranslator(b), Catch::Contains("samples"));
+  b = {};
+  b.setup.accuracy_px = -1.0;
+  CHECK_THROWS_WITH(BSplineTranslator(b), Catch::Contains("accuracy"));
 }
 
 }  // namespace agarre::tracking::test

@@ -7,8 +7,9 @@
 //   image ------->|                  |
 //   candidates -->|  grasp.annotate  |--> image   agarre.Image, BGR
 //   grasp ------->|                  |
+//   status ------>|                  |
 //                 +------------------+
-//   candidates and grasp are optional.
+//   candidates, grasp and status are optional.
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@ class AnnotateGrasps final : public Component {
     if (draw_caption_) {
       lines_.clear();
       if (candidates_.connected() && candidates == nullptr) lines_.emplace_back("grasp search: no object this cycle");
+      if (const std::string* status = status_.get()) lines_.push_back(status_line(*status));
       grasp_caption(candidates, grasp, lines_);
       vision::draw_caption(out.pixels, lines_);
     }
@@ -67,6 +69,18 @@ class AnnotateGrasps final : public Component {
   Input<SelectedGrasp>& grasp_ = declare_input<SelectedGrasp>("grasp", "The selected grasp, highlighted", Presence::optional);
   Output<Image>& out_ = declare_output<Image>(
       "image", "BGR copy of the image with the grasp layer; same camera name, region of interest and time stamp");
+
+  Input<std::string>& status_ = declare_input<std::string>(
+      "status", "A status to write first in the caption, \"<word>: <sentence>\" (e.g. tracking.grasp_tracker's)",
+      Presence::optional);
+
+  // "<word>: <sentence>" -> "status: <word>: <sentence>", shortened to fit a 640 px caption.
+  static std::string status_line(const std::string& status) {
+    constexpr std::size_t max_length = 70;
+    std::string line = "status: " + status;
+    if (line.size() > max_length) line = line.substr(0, max_length - 3) + "...";
+    return line;
+  }
 
   GraspDrawingStyle style_;
   bool draw_regions_ = true;

@@ -14,6 +14,3 @@ agarre_add_algorithm_library(agarre_tracking_translation ALIAS tracking_translat
   PUBLIC agarre::grasp_search agarre::vision_camera opencv_core
   PRIVATE opencv_calib3d)
 
-if(AGARRE_BUILD_BENCHMARKS)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/tracking ${CMAKE_BINARY_DIR}/bench/tracking)
-endif()

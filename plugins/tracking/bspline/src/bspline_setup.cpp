@@ -13,6 +13,11 @@ namespace {
 
 constexpr double infinity = std::numeric_limits<double>::infinity();
 constexpr int max_deletion_passes = 3;
+// A control point may lie at most this many times the contour's largest offset from the
+// span's chord, plus the slack (at least the desired accuracy), from that chord (2 for an exact
+// quadratic arc).
+constexpr double kBulgeTolerance = 4.0;
+constexpr double kBulgeSlackPx = 2.0;
 
 int wrap(int index, int n) { return ((index % n) + n) % n; }
 
@@ -90,7 +95,30 @@ class Fitter {
     const cv::Point2d chord = points_[b] - points_[a];
     const cv::Point2d from_middle = meeting - 0.5 * (points_[a] + points_[b]);
     if (from_middle.dot(from_middle) > chord.dot(chord)) return std::nullopt;
+    // A quadratic span bulges from its chord by half as much as its control point does, so
+    // the control point's offset must agree with the contour's: the tangents at the two
+    // corners of a straight edge (chords p_{i-h} p_{i+h} across each corner) meet far outside
+    // it, and the refinement cannot recover from such a span (each split was deleted again by
+    // the failure cases). Departure: §4.4.2 takes every intersection.
+    const double offset = distance_to_line(meeting, points_[a], points_[b]);
+    const double slack = std::max(kBulgeSlackPx, params_.accuracy_px);
+    if (offset > kBulgeTolerance * max_offset_from_chord(a, b) + slack) return std::nullopt;
     return meeting;
+  }
+
+  // Largest distance of the contour points from a (excluded) to b (excluded) to the line a b.
+  double max_offset_from_chord(int a, int b) const {
+    double worst = 0.0;
+    for (int i = wrap(a + 1, n_); i != b; i = wrap(i + 1, n_))
+      worst = std::max(worst, distance_to_line(points_[i], points_[a], points_[b]));
+    return worst;
+  }
+
+  static double distance_to_line(cv::Point2d p, cv::Point2d a, cv::Point2d b) {
+    const cv::Point2d ab = b - a;
+    const double length = std::hypot(ab.x, ab.y);
+    if (length == 0.0) return std::hypot(p.x - a.x, p.y - a.y);
+    return std::abs(ab.x * (p.y - a.y) - ab.y * (p.x - a.x)) / length;
   }
 
   // The control point of the span between two knots: the tangents' intersection, else the

@@ -1,4 +1,4 @@
-#include "curvature_matching.hpp"
+#include "agarre/tracking/curvature_matching.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -9,8 +9,8 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "curvature_matching.hpp"
-#include "translation_result.hpp"
+#include "agarre/tracking/curvature_matching.hpp"
+#include "agarre/tracking/translation_steps.hpp"
 
 namespace agarre::tracking {
 

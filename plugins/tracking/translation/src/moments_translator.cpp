@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <tuple>
 
-#include "translation_result.hpp"
+#include "agarre/tracking/translation_steps.hpp"
 
 namespace agarre::tracking {
 
@@ -17,6 +17,7 @@ std::string_view to_string(TranslationStatus status) {
     case TranslationStatus::too_few_corners: return "too_few_corners";
     case TranslationStatus::homography_failed: return "homography_failed";
     case TranslationStatus::off_contour: return "off_contour";
+    case TranslationStatus::spline_failed: return "spline_failed";
   }
   return "unknown";
 }

@@ -22,6 +22,7 @@ enum class TranslationStatus {
   too_few_corners,    // homography: fewer curvature peaks than needed on the grasp's contour
   homography_failed,  // homography: the matches give no usable homography
   off_contour,        // the carried grasp line gives no two distinct points on the new object
+  spline_failed,      // B-spline: no spline could be set up on the old contour or fitted to the new one
 };
 
 std::string_view to_string(TranslationStatus status);

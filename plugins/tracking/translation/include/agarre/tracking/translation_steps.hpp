@@ -1,5 +1,6 @@
-// The last step every translation shares: carried points -> points on the new contour -> the
-// grasp description on the new object.
+// The steps every translation shares (moments, homography, B-spline): the check of the new
+// object, and the last step: carried points -> points on the new contour -> the grasp
+// description on the new object.
 #pragma once
 
 #include "agarre/tracking/contour_snapping.hpp"

@@ -1,0 +1,77 @@
+// Grasp translation through a B-spline (thesis §4.4, §5.3.1): a spline is set up on the old
+// object's external contour, the grasp points get RRP coordinates on its samples, the spline is
+// carried rigidly onto the new contour (similarity, 4 d.o.f.), and the same RRP coordinates name
+// the grasp points on the moved samples. The third GraspTranslator, beside moments and homography.
+#pragma once
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "agarre/tracking/bspline_rrp.hpp"
+#include "agarre/tracking/bspline_setup.hpp"
+#include "agarre/tracking/contour_registration.hpp"
+#include "agarre/tracking/grasp_translator.hpp"
+
+namespace agarre::tracking {
+
+inline SetupParams fine_setup() {
+  SetupParams params;
+  params.accuracy_px = 1.0;
+  return params;
+}
+
+struct BSplineTranslationParams {
+  // The spline on the old contour. The grasp points are carried on it, so its accuracy E bounds
+  // the translation's: 1 px (the set-up's default of 3 px costs about 2 px of translation error).
+  SetupParams setup = fine_setup();
+  // The samples that carry the RRP coordinates. 16 contour points between samples: the points
+  // are found on the spline to about 0.1 px (4, the tracker's, quantises them to about 1 px).
+  SplineSampling sampling{100, 16};
+  // The translation is refused when the set-up leaves a contour point farther than this from
+  // the spline (px): it did not reach its accuracy, and the grasp points would be as far off.
+  double max_setup_error_px = 3.0;
+  ContourRegistrationParams registration;  // the spline carried onto the new contour
+  // The registration is refused above this RMS residual (px): the new contour is not a
+  // similar view of the old one (a perspective change, another object).
+  double max_rms_residual_px = 4.0;
+  // The initial rotations are tried smallest first; the first registration with an RMS
+  // residual at most accept_rms_residual_px (px) pairing at least accept_inlier_fraction of the
+  // samples ends the search (between frames of a sequence: the first, "no rotation", mostly).
+  double accept_rms_residual_px = 1.0;
+  double accept_inlier_fraction = 0.9;
+  // The inertia axes propose rotations for the initial pose only when both silhouettes are at
+  // least this anisotropic ((Imax - Imin) / (Imax + Imin)); else only "no rotation" is tried.
+  double min_anisotropy = 0.02;
+  // Splines kept for the objects seen last (algorithm 5.2 translates every grasp of the
+  // tracking window from its own object: one set-up per object, not per translation).
+  int cached_splines = 12;
+};
+
+// Throws std::invalid_argument naming the parameter when a value is out of range.
+void validate(const BSplineTranslationParams& params);
+
+class BSplineTranslator final : public GraspTranslator {
+ public:
+  explicit BSplineTranslator(BSplineTranslationParams params = {});
+  std::string_view name() const override { return "bspline"; }
+  TranslationResult translate(const grasp::GraspDescription& grasp, const vision::ObjectDescription& object) override;
+  const BSplineTranslationParams& params() const { return params_; }
+  // The spline of the last successful translation, on the new object.
+  const ClosedBSpline& last_spline() const { return last_spline_; }
+
+ private:
+  struct CachedSpline {
+    std::vector<cv::Point2d> contour;  // the key: the old external contour's points
+    ClosedBSpline spline;
+    vision::Contour sampled;
+  };
+  // The spline set up on `object`'s external contour (cached); nullptr with `reason` set.
+  const CachedSpline* spline_for(const vision::ObjectDescription& object, std::string& reason);
+
+  BSplineTranslationParams params_;
+  std::deque<CachedSpline> cache_;
+  ClosedBSpline last_spline_;
+};
+
+}  // namespace agarre::tracking

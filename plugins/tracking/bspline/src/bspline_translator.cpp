@@ -1,0 +1,214 @@
+#include "agarre/tracking/bspline_translator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "agarre/grasp/object_frame.hpp"
+#include "agarre/tracking/curvature_matching.hpp"
+#include "agarre/tracking/translation_steps.hpp"
+
+namespace agarre::tracking {
+
+namespace {
+
+double anisotropy_of(const vision::ObjectDescription& object) {
+  const double sum = object.moments.inertia_max + object.moments.inertia_min;
+  return sum > 0.0 ? (object.moments.inertia_max - object.moments.inertia_min) / sum : 0.0;
+}
+
+// Angle in (-pi, pi].
+double wrapped(double angle) { return std::remainder(angle, 2.0 * std::numbers::pi); }
+
+void add_rotation(std::vector<double>& angles, double candidate) {
+  candidate = wrapped(candidate);
+  const bool known = std::any_of(angles.begin(), angles.end(),
+                                 [&](double angle) { return std::abs(wrapped(angle - candidate)) < 0.17; });
+  if (!known) angles.push_back(candidate);
+}
+
+// Rotations that align the two silhouettes' centroid-distance signatures (the distance of each
+// of `count` arc-length samples to the centroid, over sqrt(area): invariant to the similarity):
+// for the cyclic shifts that match best, the mean turn of the matched samples about the centroids.
+void add_signature_rotations(const vision::ObjectDescription& from, const vision::ObjectDescription& to,
+                             std::vector<double>& angles) {
+  constexpr int count = 128;
+  constexpr double tie_ratio = 1.5;
+  constexpr std::size_t max_alignments = 3;
+  std::vector<cv::Point2d> a, b;
+  resample_closed(from.external().points, count, a);
+  resample_closed(to.external().points, count, b);
+  const auto signature = [](const std::vector<cv::Point2d>& samples, const vision::ObjectDescription& object) {
+    std::vector<double> out(samples.size());
+    const double unit = std::sqrt(object.moments.area_px2);
+    for (std::size_t i = 0; i < samples.size(); ++i) out[i] = cv::norm(samples[i] - object.moments.centroid) / unit;
+    return out;
+  };
+  const std::vector<int> shifts = cyclic_alignments(signature(a, from), signature(b, to), tie_ratio);
+  for (std::size_t k = 0; k < std::min(shifts.size(), max_alignments); ++k) {
+    double sin_sum = 0.0, cos_sum = 0.0;
+    for (int i = 0; i < count; ++i) {
+      const cv::Point2d u = a[static_cast<std::size_t>(i)] - from.moments.centroid;
+      const cv::Point2d v = b[static_cast<std::size_t>((i + shifts[k]) % count)] - to.moments.centroid;
+      const double turn = std::atan2(v.y, v.x) - std::atan2(u.y, u.x);
+      sin_sum += std::sin(turn), cos_sum += std::cos(turn);
+    }
+    add_rotation(angles, std::atan2(sin_sum, cos_sum));
+  }
+}
+
+// The rotations tried as the initial pose, smallest first: none (continuity), those aligning
+// the centroid-distance signatures, and the turn of the inertia axis with either sign of it.
+// Registration converges from within a few tens of degrees; these bring large turns (120 deg
+// between two frames) within reach, for isotropic silhouettes too.
+std::vector<double> initial_rotations(const vision::ObjectDescription& from, const vision::ObjectDescription& to,
+                                      double min_anisotropy) {
+  std::vector<double> angles{0.0};
+  add_signature_rotations(from, to, angles);
+  if (anisotropy_of(from) >= min_anisotropy && anisotropy_of(to) >= min_anisotropy) {
+    const cv::Point2d a = grasp::object_frame(from).min_axis, b = grasp::object_frame(to).min_axis;
+    const double turn = std::atan2(b.y, b.x) - std::atan2(a.y, a.x);
+    add_rotation(angles, turn);
+    add_rotation(angles, turn + std::numbers::pi);
+  }
+  std::sort(angles.begin(), angles.end(), [](double x, double y) { return std::abs(x) < std::abs(y); });
+  return angles;
+}
+
+// A fit replaces one of a smaller rotation only when clearly better: the two fits of a symmetric
+// silhouette differ by noise, and continuity is then the right choice.
+constexpr double kClearlyBetter = 0.9;
+
+// Lower is better: the residual, inflated when samples found no partner.
+double fit_score(const RegistrationResult& fit) { return (fit.rms_residual_px + 0.05) / std::max(fit.inliers, 1); }
+
+}  // namespace
+
+void validate(const BSplineTranslationParams& params) {
+  if (const auto invalid = validate(params.setup)) throw std::invalid_argument("B-spline translation: " + *invalid);
+  if (const auto invalid = validate(params.registration))
+    throw std::invalid_argument("B-spline translation: " + *invalid);
+  if (params.sampling.samples < 3 || params.sampling.points_per_sample < 1)
+    throw std::invalid_argument("B-spline translation: sampling.samples must be >= 3 and points_per_sample >= 1");
+  if (!(params.max_setup_error_px > 0.0))
+    throw std::invalid_argument("B-spline translation: max_setup_error_px must be > 0");
+  if (!(params.accept_rms_residual_px > 0.0 && params.accept_inlier_fraction > 0.0 && params.accept_inlier_fraction <= 1.0))
+    throw std::invalid_argument(
+        "B-spline translation: accept_rms_residual_px must be > 0 and accept_inlier_fraction in (0, 1]");
+  if (!(params.max_rms_residual_px > 0.0))
+    throw std::invalid_argument("B-spline translation: max_rms_residual_px must be > 0");
+  if (!(params.min_anisotropy >= 0.0 && params.min_anisotropy < 1.0))
+    throw std::invalid_argument("B-spline translation: min_anisotropy must be in [0, 1)");
+  if (params.cached_splines < 1 || params.cached_splines > 1000)
+    throw std::invalid_argument("B-spline translation: cached_splines must be in [1, 1000]");
+}
+
+BSplineTranslator::BSplineTranslator(BSplineTranslationParams params) : params_(std::move(params)) {
+  validate(params_);
+}
+
+const BSplineTranslator::CachedSpline* BSplineTranslator::spline_for(const vision::ObjectDescription& object,
+                                                                     std::string& reason) {
+  const std::vector<cv::Point2d>& contour = object.external().points;
+  for (const CachedSpline& cached : cache_)
+    if (cached.contour == contour) return &cached;
+  SetupResult setup = set_up_bspline(object.external(), params_.setup);
+  if (!setup.ok) {
+    reason = "no B-spline could be set up on the old contour: " + setup.reason;
+    return nullptr;
+  }
+  if (setup.accuracy_px > params_.max_setup_error_px) {
+    std::ostringstream why;
+    why << "the B-spline set up on the old contour stays " << setup.accuracy_px << " px from it after "
+        << setup.iterations << " iterations (> max_setup_error_px " << params_.max_setup_error_px
+        << "): grasp points carried on it would be as wrong";
+    reason = why.str();
+    return nullptr;
+  }
+  if (static_cast<int>(cache_.size()) >= params_.cached_splines) cache_.pop_back();
+  vision::Contour sampled = sampled_contour(setup.spline, params_.sampling);
+  cache_.push_front({contour, std::move(setup.spline), std::move(sampled)});
+  return &cache_.front();
+}
+
+TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& grasp,
+                                               const vision::ObjectDescription& object) {
+  TranslationResult result;
+  if (!usable_object(object, result)) return result;
+  const vision::ObjectDescription& old_object = grasp.object();
+  if (old_object.contours.empty() || old_object.external().points.empty()) {
+    result.status = TranslationStatus::spline_failed;
+    result.reason = "the grasp's object has no contour";
+    return result;
+  }
+  std::string reason;
+  const CachedSpline* before = spline_for(old_object, reason);
+  if (!before) {
+    result.status = TranslationStatus::spline_failed;
+    result.reason = reason;
+    return result;
+  }
+  const auto rrp1 = nearest_reference_position(before->sampled, grasp.point1());
+  const auto rrp2 = nearest_reference_position(before->sampled, grasp.point2());
+  if (!rrp1 || !rrp2) {
+    result.status = TranslationStatus::spline_failed;
+    result.reason = "the grasp points have no RRP coordinates on the spline's samples";
+    return result;
+  }
+
+  // The initial pose: centroid onto centroid, scale from the areas, each proposed rotation; the
+  // registration that fits best (the smallest rotation when fits are alike) is kept.
+  const cv::Point2d c_old = old_object.moments.centroid, c_new = object.moments.centroid;
+  const double scale = std::sqrt(object.moments.area_px2 / std::max(old_object.moments.area_px2, 1e-9));
+  ClosedBSpline best;
+  RegistrationResult best_fit;
+  std::string failures;
+  const auto fits_well = [&](const RegistrationResult& fit) {
+    return fit.ok && fit.rms_residual_px <= params_.accept_rms_residual_px &&
+           fit.inliers >= params_.accept_inlier_fraction * params_.registration.samples;
+  };
+  for (const double angle : initial_rotations(old_object, object, params_.min_anisotropy)) {
+    ClosedBSpline moved = before->spline;
+    const Similarity initial = Similarity::about(c_old, scale, angle, c_new - c_old);
+    moved.transform(initial.linear(), initial.translation);
+    const RegistrationResult fit = register_to_contour(moved, object.external().points, params_.registration);
+    if (!fit.ok) {
+      failures = fit.reason;
+      continue;
+    }
+    if (!best_fit.ok || fit_score(fit) < kClearlyBetter * fit_score(best_fit)) best = std::move(moved), best_fit = fit;
+    if (fits_well(best_fit)) break;  // the smallest rotation that fits this well is the answer
+  }
+  if (!best_fit.ok || best_fit.rms_residual_px > params_.max_rms_residual_px) {
+    std::ostringstream why;
+    if (best_fit.ok)
+      why << "the spline does not fit the new contour by a similarity: RMS residual " << best_fit.rms_residual_px
+          << " px > max_rms_residual_px " << params_.max_rms_residual_px << " (use the homography for views in perspective)";
+    else
+      why << "the spline could not be carried onto the new contour: " << failures;
+    result.status = TranslationStatus::spline_failed;
+    result.reason = why.str();
+    return result;
+  }
+  const vision::Contour after = sampled_contour(best, params_.sampling);
+  const auto p1 = point_of(after, *rrp1);
+  const auto p2 = point_of(after, *rrp2);
+  if (!p1 || !p2) {
+    result.status = TranslationStatus::spline_failed;
+    result.reason = "the grasp's RRP coordinates name no point on the moved spline";
+    return result;
+  }
+  result.mapped1 = *p1;
+  result.mapped2 = *p2;
+  std::ostringstream note;
+  note << "spline of " << best.control_point_count() << " control points fitted by " << best_fit.iterations
+       << " iterations, RMS residual " << best_fit.rms_residual_px << " px";
+  result.note = note.str();
+  finish_translation(grasp, object, result);
+  if (result.ok()) last_spline_ = std::move(best);
+  return result;
+}
+
+}  // namespace agarre::tracking
