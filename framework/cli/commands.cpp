@@ -12,8 +12,11 @@
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <thread>
 
+#include "agarre/host/control_channel.hpp"
 #include "agarre/host/executor.hpp"
+#include "agarre/host/hot_swap.hpp"
 #include "agarre/host/reference.hpp"
 #include "agarre/host/xml_loader.hpp"
 
@@ -73,7 +76,61 @@ int write_out(const std::string& file, const std::string& text) {
   return exit_ok;
 }
 
+// Waits for the run loop to apply a control request (it does between two cycles).
+std::string await_reply(std::future<std::string> reply) {
+  if (reply.wait_for(std::chrono::seconds(30)) != std::future_status::ready)
+    return "error: not applied within 30 s (is the task blocked in a cycle?)";
+  return reply.get();
+}
+
+std::filesystem::path control_socket_path(const std::string& requested, const std::string& task_name) {
+  if (requested != "auto") return requested;
+  return default_control_folder() / (task_name + "-" + std::to_string(::getpid()) + ".sock");
+}
+
+nlohmann::json swaps_json(const std::vector<SwapRecord>& records) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& r : records)
+    out.push_back({{"cycle", r.cycle},
+                   {"task_time_s", r.task_time_s},
+                   {"unix_time_s", std::chrono::duration<double>(r.when.time_since_epoch()).count()},
+                   {"source", r.source},
+                   {"request", r.request},
+                   {"ok", r.ok},
+                   {"result", r.result},
+                   {"latency_s", r.latency_s}});
+  return out;
+}
+
 }  // namespace
+
+int ctl_command(const CtlOptions& opts) {
+  std::filesystem::path socket = opts.socket;
+  if (socket.empty()) {
+    std::vector<std::filesystem::path> found;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(default_control_folder(), ec))
+      if (entry.path().extension() == ".sock") found.push_back(entry.path());
+    if (found.size() != 1) {
+      std::cerr << "ctl: " << (found.empty() ? "no running task serves a control socket in " : "several sockets in ")
+                << default_control_folder().string() << "; name one with --socket";
+      for (const auto& f : found) std::cerr << "\n  " << f.string();
+      std::cerr << "\n";
+      return exit_usage;
+    }
+    socket = found.front();
+  }
+  std::string request;
+  for (const auto& w : opts.words) request += (request.empty() ? "" : " ") + w;
+  std::string error;
+  const auto reply = control_request(socket, request, error, opts.timeout_s);
+  if (!reply) {
+    std::cerr << "ctl: " << error << "\n";
+    return exit_run_failed;
+  }
+  std::cout << *reply << "\n";
+  return reply->rfind("ok: ", 0) == 0 ? exit_ok : exit_run_failed;
+}
 
 int validate_command(const CommonOptions& common, const std::string& task_file, const std::vector<std::string>& sets) {
   setup_logging(common);
@@ -125,12 +182,37 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
       spdlog::info("[{}] cycle {}: signal '{}'{}", sig.component, sig.cycle, sig.name, sig.detail.empty() ? "" : ": " + sig.detail);
     }
   });
+  // Hot swap: commands from the control socket and the console, the watch of files.
+  std::unique_ptr<HotSwap> hot_swap;
+  ControlServer control;
+  if (!opts.control_socket.empty() || opts.console || opts.watch_period_s > 0.0) {
+    hot_swap = std::make_unique<HotSwap>(*task, exec, host, HotSwapOptions{opts.task_file, overrides, opts.watch_period_s});
+    if (opts.watch_period_s > 0.0)
+      spdlog::info("watching the plugin libraries in use and the task's files every {} s", opts.watch_period_s);
+  }
+  if (!opts.control_socket.empty()) {
+    const auto path = control_socket_path(opts.control_socket, s.name);
+    if (auto why = control.start(path, [&](const std::string& line) { return await_reply(hot_swap->submit(line, "control")); })) {
+      std::cerr << "--control: " << *why << "\n";
+      return exit_usage;
+    }
+    spdlog::info("control socket {} (agarre ctl --socket {} help)", path.string(), path.string());
+  }
+  if (opts.console) {
+    // Detached: a blocking read of standard input cannot be interrupted; the process ends anyway.
+    std::thread([raw = hot_swap.get()] {
+      for (std::string line; std::getline(std::cin, line);)
+        if (!line.empty()) std::cout << await_reply(raw->submit(line, "console")) << std::endl;
+    }).detach();
+  }
+
   g_running.store(&exec);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   auto last = std::chrono::steady_clock::now();
   const auto t0 = last;
   const RunResult r = exec.run([&](const CycleReport& rep) {
+    if (hot_swap) hot_swap->apply_pending();
     if (opts.quiet) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last < std::chrono::seconds(1)) return;
@@ -139,6 +221,7 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
     spdlog::info("cycle {}{}  task time {:.2f} s  step {:.3f} ms", rep.cycle + 1, total, rep.time_s, rep.compute_s * 1e3);
   });
   g_running.store(nullptr);
+  control.stop();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::info("stopped after {} cycles ({}), task time {:.2f} s, wall {:.2f} s, median cycle {:.3f} ms, max {:.3f} ms, {} overrun(s), {} failure(s)",
                r.cycles, r.stop_reason, r.time_s, wall, r.median_compute_s * 1e3, r.max_compute_s * 1e3, r.overruns,
@@ -151,6 +234,7 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
     for (const auto& f : r.failures) j["failures"].push_back({{"component", f.component}, {"cycle", f.cycle}, {"what", f.what}});
     for (const auto& sig : r.signals)
       j["signals"].push_back({{"component", sig.component}, {"name", sig.name}, {"detail", sig.detail}, {"cycle", sig.cycle}, {"time_s", sig.time_s}});
+    if (hot_swap) j["swaps"] = swaps_json(hot_swap->records());
     if (write_out(opts.report_file, j.dump(2) + "\n") != exit_ok) return exit_run_failed;
   }
   return r.ok() ? exit_ok : exit_run_failed;

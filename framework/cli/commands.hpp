@@ -26,9 +26,21 @@ struct RunOptions {
   std::string clock;      // overrides the task's clock mode
   std::string report_file;
   bool quiet = false;
+  // Hot swap (docs/hot-swap.md): a control socket ("auto": the default folder), the console,
+  // and the watch of plugin libraries and task files (poll period, s; 0: off).
+  std::string control_socket;
+  bool console = false;
+  double watch_period_s = 0.0;
+};
+
+struct CtlOptions {
+  std::string socket;  // empty: the only socket in the default folder
+  std::vector<std::string> words;
+  double timeout_s = 30.0;
 };
 
 int run_command(const CommonOptions& common, const RunOptions& opts);
+int ctl_command(const CtlOptions& opts);
 int validate_command(const CommonOptions& common, const std::string& task_file, const std::vector<std::string>& sets);
 int plugins_command(const CommonOptions& common, bool verbose);
 int describe_command(const CommonOptions& common, const std::string& what, bool markdown, const std::string& out_file);

@@ -22,6 +22,20 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--clock", run.clock, "Override the clock mode")->check(CLI::IsMember({"wall", "free"}));
   run_cmd->add_option("--report", run.report_file, "Write a JSON run report here");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
+  run_cmd->add_option("--control", run.control_socket,
+                      "Serve control commands on this Unix socket ('auto': <runtime folder>/<task>-<pid>.sock)");
+  run_cmd->add_flag("--console", run.console, "Read control commands from standard input");
+  bool watch = false;
+  double watch_period_s = 0.5;
+  run_cmd->add_flag("--watch", watch, "Reload rebuilt plugin libraries and apply task-file changes while running");
+  run_cmd->add_option("--watch-period", watch_period_s, "Seconds between two looks at the watched files (0.5)")
+      ->check(CLI::Range(0.01, 60.0));
+
+  CtlOptions ctl;
+  auto* ctl_cmd = app.add_subcommand("ctl", "Send a control command to a running task (swap, set, reload, apply, status, log, stop)");
+  ctl_cmd->add_option("--socket", ctl.socket, "The run's control socket (default: the only one in the default folder)");
+  ctl_cmd->add_option("--timeout", ctl.timeout_s, "Seconds to wait for the reply")->check(CLI::Range(0.1, 3600.0));
+  ctl_cmd->add_option("command", ctl.words, "The command and its arguments")->required();
 
   std::string validate_file;
   std::vector<std::string> validate_sets;
@@ -50,7 +64,11 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? exit_ok : exit_usage;
   }
-  if (*run_cmd) return run_command(common, run);
+  if (*run_cmd) {
+    if (watch) run.watch_period_s = watch_period_s;
+    return run_command(common, run);
+  }
+  if (*ctl_cmd) return ctl_command(ctl);
   if (*validate_cmd) return validate_command(common, validate_file, validate_sets);
   if (*plugins_cmd) return plugins_command(common, verbose);
   if (*describe_cmd) {

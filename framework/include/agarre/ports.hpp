@@ -50,8 +50,10 @@ class InputBase {
   void latch();
   // A fresh slot of this input's type (delay buffers; dynamic outputs that feed it).
   virtual std::unique_ptr<SlotBase> make_slot() const = 0;
-  // Copies the delay line from another input of the same type (hot swap hand-over).
-  void take_delay_line_from(InputBase& other) { delay_line_ = std::move(other.delay_line_); }
+  // Copies the delay line's values from another input of the same type (hot swap hand-over).
+  // Copies, not moves: the old line's slots were made by the old instance's library, which
+  // is unmapped after a reload once the old instance is gone.
+  void copy_delay_line_from(const InputBase& other);
 
  protected:
   [[noreturn]] void throw_absent() const { throw PortAbsent("input '" + name_ + "' has no value this cycle"); }

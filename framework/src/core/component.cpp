@@ -13,6 +13,14 @@ void InputBase::bind(const SlotBase* source, unsigned delay) {
   for (unsigned i = 0; i < delay; ++i) delay_line_.push_back(make_slot());
 }
 
+void InputBase::copy_delay_line_from(const InputBase& other) {
+  delay_line_.clear();
+  for (const auto& old : other.delay_line_) {
+    delay_line_.push_back(make_slot());
+    delay_line_.back()->copy_from(*old);
+  }
+}
+
 void InputBase::latch() {
   if (delay_line_.empty()) return;
   for (std::size_t i = delay_line_.size() - 1; i > 0; --i) delay_line_[i]->copy_from(*delay_line_[i - 1]);

@@ -153,10 +153,12 @@ void Executor::request_stop(std::string reason) {
   if (!stop_requested_.exchange(true)) stop_reason_ = std::move(reason);
 }
 
-std::optional<std::string> Executor::replace(std::size_t node, ComponentHandle replacement) {
+std::optional<std::string> Executor::replace(std::size_t node, ComponentHandle replacement,
+                                             const Task::ReplacementOptions& options,
+                                             std::vector<std::string>* not_carried) {
   if (node >= task_.nodes().size()) return "no such component";
   if (!replacement) return "no replacement given";
-  if (auto err = task_.prepare_replacement(node, *replacement)) return err;
+  if (auto err = task_.prepare_replacement(node, *replacement, options, not_carried)) return err;
   if (started_) {
     Status st;
     try {

@@ -3,7 +3,10 @@
 #include <cxxabi.h>
 #include <dlfcn.h>
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <boost/dll/shared_library.hpp>
 #include <cstdlib>
 #include <regex>
@@ -119,53 +122,41 @@ void PluginHost::discover(Diagnostics& diags) {
   }
 }
 
-std::optional<std::string> PluginHost::load_library(const fs::path& file_in, bool anywhere) {
-  std::error_code ec;
-  const fs::path file = fs::weakly_canonical(file_in, ec);
-  const auto refuse = [&](std::string why) -> std::optional<std::string> {
-    auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == file; });
-    if (it == libraries_.end()) it = libraries_.insert(libraries_.end(), LibraryRecord{file, false, {}, {}, {}, {}});
-    it->loaded = false;
-    it->error = why;
-    return why;
-  };
-  if (!anywhere && !on_search_path(file))
-    return refuse("it is not in a plugin search path directory (search path: " +
-                  join([&] {
-                    std::vector<std::string> v;
-                    for (const auto& p : search_paths_) v.push_back(p.string());
-                    return v;
-                  }()) + ")");
+std::string PluginHost::search_path_text() const {
+  std::vector<std::string> v;
+  for (const auto& p : search_paths_) v.push_back(p.string());
+  return join(v);
+}
 
+std::optional<std::string> PluginHost::open_library(const fs::path& disk_file, const fs::path& file,
+                                                    LibraryRecord& record, std::vector<ComponentType>& found) const {
   std::shared_ptr<boost::dll::shared_library> lib;
   try {
     lib = std::make_shared<boost::dll::shared_library>(
-        file.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
+        disk_file.string(), boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   } catch (const std::exception&) {
-    return refuse("cannot load: " + explain_load_failure(file));
+    return "cannot load: " + explain_load_failure(disk_file);
   }
   if (!lib->has("agarre_plugin_abi"))
-    return refuse("not an agarre plugin: it exports no 'agarre_plugin_abi' symbol (add AGARRE_PLUGIN(...) to one of its source files)");
+    return std::string("not an agarre plugin: it exports no 'agarre_plugin_abi' symbol (add AGARRE_PLUGIN(...) to one of its source files)");
   const auto& stamp = lib->get<const AbiStamp>("agarre_plugin_abi");
-  if (auto why = describe_stamp_mismatch(stamp); !why.empty()) return refuse("refused: " + why);
-  if (!lib->has("agarre_plugin_entry"))
-    return refuse("not an agarre plugin: it exports no 'agarre_plugin_entry' function");
+  if (auto why = describe_stamp_mismatch(stamp); !why.empty()) return "refused: " + why;
+  if (!lib->has("agarre_plugin_entry")) return std::string("not an agarre plugin: it exports no 'agarre_plugin_entry' function");
 
   const PluginInfo* info = nullptr;
   try {
     info = lib->get<const PluginInfo*()>("agarre_plugin_entry")();
   } catch (const std::exception& e) {
-    return refuse(std::string("its plugin entry threw: ") + e.what());
+    return std::string("its plugin entry threw: ") + e.what();
   }
-  if (info == nullptr) return refuse("its plugin entry returned no plugin description");
+  if (info == nullptr) return std::string("its plugin entry returned no plugin description");
 
-  LibraryRecord record{file, true, {}, info->package, info->library_version, {}};
-  std::vector<ComponentType> found;
+  record = LibraryRecord{file, true, {}, info->package, info->library_version, {}};
   std::vector<std::string> problems;
   for (const auto& f : info->components) {
-    if (types_.count(f.type_name)) {
-      problems.push_back("component type '" + f.type_name + "' is already provided by " +
-                         types_.find(f.type_name)->second.library.string());
+    // A type of the library being reloaded is no conflict: the new build replaces it.
+    if (auto it = types_.find(f.type_name); it != types_.end() && it->second.library != file) {
+      problems.push_back("component type '" + f.type_name + "' is already provided by " + it->second.library.string());
       continue;
     }
     try {
@@ -178,19 +169,97 @@ std::optional<std::string> PluginHost::load_library(const fs::path& file_in, boo
       problems.push_back("the constructor of '" + f.type_name + "' threw a non-standard exception");
     }
   }
-  if (found.empty() && !problems.empty()) return refuse(join(problems, "; "));
+  if (found.empty() && !problems.empty()) return join(problems, "; ");
   // The good components of a partly broken library stay usable; the rest is reported.
   if (!problems.empty()) record.error = join(problems, "; ");
-  for (auto& t : found) {
-    record.types.push_back(t.type_name);
-    types_.emplace(t.type_name, std::move(t));
-  }
+  for (const auto& t : found) record.types.push_back(t.type_name);
+  return std::nullopt;
+}
+
+std::optional<std::string> PluginHost::load_library(const fs::path& file_in, bool anywhere) {
+  std::error_code ec;
+  const fs::path file = fs::weakly_canonical(file_in, ec);
+  const auto refuse = [&](std::string why) -> std::optional<std::string> {
+    auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == file; });
+    if (it == libraries_.end()) it = libraries_.insert(libraries_.end(), LibraryRecord{file, false, {}, {}, {}, {}});
+    it->loaded = false;
+    it->error = why;
+    return why;
+  };
+  if (!anywhere && !on_search_path(file))
+    return refuse("it is not in a plugin search path directory (search path: " + search_path_text() + ")");
+
+  LibraryRecord record;
+  std::vector<ComponentType> found;
+  if (auto why = open_library(file, file, record, found)) return refuse(*why);
+  for (auto& t : found) types_.emplace(t.type_name, std::move(t));
   auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == file; });
   const std::string partial = record.error;
   if (it == libraries_.end()) libraries_.push_back(std::move(record));
   else *it = std::move(record);
   if (!partial.empty()) return "partly loaded: " + partial;
   return std::nullopt;
+}
+
+std::variant<StagedLibrary, std::string> PluginHost::stage_library(const fs::path& file_in) const {
+  std::error_code ec;
+  const fs::path file = fs::weakly_canonical(file_in, ec);
+  if (!on_search_path(file))
+    return "'" + file.string() + "' is not in a plugin search path directory (search path: " + search_path_text() +
+           "): only libraries on the search path are loaded";
+  if (!fs::is_regular_file(file, ec)) return "'" + file.string() + "' does not exist or is not a file";
+  // The loader identifies a library by its path: loading the rebuilt file under its own name
+  // would return the old mapping while instances of the old code live. A copy with a unique
+  // name beside it (same $ORIGIN for its run path) is loaded instead, then removed; the old
+  // mapping goes once its last instance does.
+  static std::atomic<unsigned> counter{0};
+  const std::string unique = "." + file.filename().string() + ".reload-" + std::to_string(::getpid()) + "-" +
+                             std::to_string(counter.fetch_add(1));
+  fs::path staged = file.parent_path() / unique;
+  fs::copy_file(file, staged, fs::copy_options::overwrite_existing, ec);
+  if (ec) {  // a plugin folder we may not write: the temporary folder (absolute run paths only)
+    staged = fs::temp_directory_path() / unique;
+    ec.clear();
+    fs::copy_file(file, staged, fs::copy_options::overwrite_existing, ec);
+    if (ec) return "cannot stage a copy of '" + file.string() + "' for loading: " + ec.message();
+  }
+  StagedLibrary out;
+  out.file = file;
+  const auto why = open_library(staged, file, out.record, out.types);
+  fs::remove(staged, ec);
+  if (why) return "'" + file.string() + "' was not loaded: " + *why;
+  // Components made from the old build must find their type in the new one.
+  for (const auto& [name, t] : types_) {
+    if (t.library != file) continue;
+    if (!out.find(name))
+      return "'" + file.string() + "' no longer provides component type '" + name + "'" +
+             (out.record.error.empty() ? "" : " (" + out.record.error + ")");
+  }
+  return out;
+}
+
+void PluginHost::commit_library(StagedLibrary staged) {
+  for (auto it = types_.begin(); it != types_.end();) it = it->second.library == staged.file ? types_.erase(it) : std::next(it);
+  for (auto& t : staged.types) types_.insert_or_assign(t.type_name, std::move(t));
+  auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == staged.file; });
+  if (it == libraries_.end()) libraries_.push_back(std::move(staged.record));
+  else *it = std::move(staged.record);
+}
+
+const ComponentType* StagedLibrary::find(std::string_view type_name) const {
+  auto it = std::find_if(types.begin(), types.end(), [&](const ComponentType& t) { return t.type_name == type_name; });
+  return it == types.end() ? nullptr : &*it;
+}
+
+ComponentHandle make_instance(const ComponentType& t, std::string& error) {
+  try {
+    return ComponentHandle(t.make().release(), ComponentDeleter{t.library_handle});
+  } catch (const std::exception& e) {
+    error = "the constructor of '" + t.type_name + "' threw: " + e.what();
+  } catch (...) {
+    error = "the constructor of '" + t.type_name + "' threw a non-standard exception";
+  }
+  return nullptr;
 }
 
 bool PluginHost::unload_library(const fs::path& file_in) {
@@ -233,14 +302,7 @@ ComponentHandle PluginHost::create(std::string_view type_name, std::string& erro
     error = "unknown component type '" + std::string(type_name) + "'";
     return nullptr;
   }
-  try {
-    return ComponentHandle(t->make().release(), ComponentDeleter{t->library_handle});
-  } catch (const std::exception& e) {
-    error = "the constructor of '" + t->type_name + "' threw: " + e.what();
-  } catch (...) {
-    error = "the constructor of '" + t->type_name + "' threw a non-standard exception";
-  }
-  return nullptr;
+  return make_instance(*t, error);
 }
 
 }  // namespace agarre

@@ -381,7 +381,9 @@ void Task::report_cycles(Diagnostics& diags) const {
   }
 }
 
-std::optional<std::string> Task::prepare_replacement(std::size_t index, Component& replacement) const {
+std::optional<std::string> Task::prepare_replacement(std::size_t index, Component& replacement,
+                                                     const ReplacementOptions& options,
+                                                     std::vector<std::string>* not_carried) const {
   if (index >= nodes_.size()) return "no component at index " + std::to_string(index);
   const Component& old = *nodes_[index].component;
   replacement.set_path(nodes_[index].path);
@@ -390,8 +392,14 @@ std::optional<std::string> Task::prepare_replacement(std::size_t index, Componen
   for (const auto& d : diffs)
     if (d.rfind("parameter", 0) != 0) port_diffs.push_back(d);
   if (!port_diffs.empty()) return "the replacement's interfaces differ: " + join(port_diffs, "; ");
-  for (const auto& spec : old.interface_info().parameters)
-    if (replacement.find_parameter(spec.name)) (void)replacement.set_parameter(spec.name, old.parameter(spec.name));
+  if (options.carry_parameters)
+    for (const auto& spec : old.interface_info().parameters) {
+      if (std::find(options.keep.begin(), options.keep.end(), spec.name) != options.keep.end()) continue;
+      std::string why;
+      if (!replacement.find_parameter(spec.name)) why = "the replacement has no such parameter";
+      else if (auto e = replacement.set_parameter(spec.name, old.parameter(spec.name))) why = e->message;
+      if (!why.empty() && not_carried) not_carried->push_back(spec.name + " (" + why + ")");
+    }
   try {
     if (auto st = replacement.configure(); !st) return "the replacement refused its configuration: " + st.message;
   } catch (const std::exception& e) {
@@ -409,7 +417,7 @@ ComponentHandle Task::commit_replacement(std::size_t index, ComponentHandle repl
     InputBase* nin = replacement->find_input(e.to_port);
     InputBase* oin = old.find_input(e.to_port);
     nin->bind(nodes_[e.from].component->find_output(e.from_port)->slot(), 0);
-    nin->take_delay_line_from(*oin);
+    nin->copy_delay_line_from(*oin);
   }
   for (const auto& o : old.outputs()) {
     OutputBase* nout = replacement->find_output(o->name());

@@ -65,7 +65,11 @@ class Executor {
   void request_stop(std::string reason);
 
   // Replaces a component between two cycles, handing its state over when it exports one.
-  std::optional<std::string> replace(std::size_t node, ComponentHandle replacement);
+  // `options` and `not_carried` as for Task::prepare_replacement. Nothing changes on failure.
+  std::optional<std::string> replace(std::size_t node, ComponentHandle replacement,
+                                     const Task::ReplacementOptions& options = {},
+                                     std::vector<std::string>* not_carried = nullptr);
+  bool started() const { return started_; }
 
   std::uint64_t cycle() const { return cycle_; }
   const std::vector<Signal>& last_cycle_signals() const { return cycle_signals_; }

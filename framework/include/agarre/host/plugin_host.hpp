@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "agarre/host/diagnostics.hpp"
@@ -48,6 +49,17 @@ struct LibraryRecord {
   std::vector<std::string> types;
 };
 
+// A rebuilt library loaded beside the one in use, not registered yet (PluginHost::stage_library).
+struct StagedLibrary {
+  std::filesystem::path file;  // the library's path on the search path
+  LibraryRecord record;
+  std::vector<ComponentType> types;
+  const ComponentType* find(std::string_view type_name) const;
+};
+
+// An instance of a type (from the host or a staged library); null with `error` on failure.
+ComponentHandle make_instance(const ComponentType& type, std::string& error);
+
 class PluginHost {
  public:
   PluginHost() = default;
@@ -68,6 +80,13 @@ class PluginHost {
   // Loads one library; returns why it was refused. Only files on the search path are
   // accepted unless `anywhere` is set (tests of broken fixtures).
   std::optional<std::string> load_library(const std::filesystem::path& file, bool anywhere = false);
+  // Loads the file's current contents (a rebuilt plugin) beside the build in use, without
+  // registering it; an error names the file and why (not on the search path, not loadable,
+  // a type of the old build missing). Instances of the old build stay valid.
+  std::variant<StagedLibrary, std::string> stage_library(const std::filesystem::path& file) const;
+  // Registers a staged library in place of the file's old build; the old build is unmapped
+  // once its last instance is destroyed.
+  void commit_library(StagedLibrary staged);
   // Forgets a library's types; it is unmapped once the last instance it made is gone.
   bool unload_library(const std::filesystem::path& file);
 
@@ -82,6 +101,10 @@ class PluginHost {
   ComponentHandle create(std::string_view type_name, std::string& error) const;
 
  private:
+  std::string search_path_text() const;
+  // dlopen `disk_file`, check and read its manifest, recorded under the name `file`.
+  std::optional<std::string> open_library(const std::filesystem::path& disk_file, const std::filesystem::path& file,
+                                          LibraryRecord& record, std::vector<ComponentType>& types) const;
   std::vector<std::filesystem::path> search_paths_;
   std::vector<LibraryRecord> libraries_;
   std::map<std::string, ComponentType, std::less<>> types_;

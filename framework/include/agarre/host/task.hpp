@@ -54,8 +54,22 @@ class Task {
   // Hot-swap seam, in two steps so that nothing changes until the replacement is known good:
   // prepare checks interfaces, carries parameters over by name and configures it;
   // commit rewires both sides and returns the old component. Call between cycles only.
-  std::optional<std::string> prepare_replacement(std::size_t index, Component& replacement) const;
+  // Parameters: with `carry_parameters`, the old instance's values are set on the replacement
+  // by name, except those named in `keep` (already set on it); the names that did not fit (the
+  // replacement has no such parameter, or refuses the value) are appended to `not_carried`.
+  struct ReplacementOptions {
+    bool carry_parameters = true;
+    std::vector<std::string> keep;
+  };
+  std::optional<std::string> prepare_replacement(std::size_t index, Component& replacement,
+                                                 const ReplacementOptions& options,
+                                                 std::vector<std::string>* not_carried = nullptr) const;
+  std::optional<std::string> prepare_replacement(std::size_t index, Component& replacement) const {
+    return prepare_replacement(index, replacement, ReplacementOptions{});
+  }
   ComponentHandle commit_replacement(std::size_t index, ComponentHandle replacement);
+  // After a replacement by another type: the node's type as reported from then on.
+  void set_node_type(std::size_t index, std::string type) { nodes_.at(index).type = std::move(type); }
 
  private:
   Task() = default;
