@@ -1,11 +1,38 @@
 // agarre: run, validate and inspect tasks and plugins.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <CLI/CLI.hpp>
+#include <boost/dll/runtime_symbol_info.hpp>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "agarre/config.hpp"
 #include "commands.hpp"
 
+namespace {
+
+// `agarre landmark ...` runs the control package's `agarre-landmark` tool from beside this
+// executable (git-style), so that the framework's command does not depend on the package.
+int forward_to_tool(const char* tool, int argc, char** argv) {
+  const auto path = std::filesystem::path(boost::dll::program_location().parent_path().string()) / tool;
+  std::vector<char*> args{const_cast<char*>(path.c_str())};
+  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
+  args.push_back(nullptr);
+  ::execv(path.c_str(), args.data());
+  std::fprintf(stderr, "agarre %s: cannot run '%s' (%s); it comes with the control package (-DAGARRE_WITH_CONTROL=ON)\n",
+               argv[1], path.c_str(), std::strerror(errno));
+  return agarre::cli::exit_usage;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace agarre::cli;
+  if (argc > 1 && std::string(argv[1]) == "landmark") return forward_to_tool("agarre-landmark", argc, argv);
   CLI::App app{"agarre: behavior-based robot control tasks for visual grasp execution"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(AGARRE_VERSION_STRING));
@@ -53,6 +80,10 @@ int main(int argc, char** argv) {
   describe_cmd->add_option("type", what, "Component type name, or a composite/behavior XML file");
   describe_cmd->add_flag("--markdown", markdown, "Print the Markdown reference of every component type");
   describe_cmd->add_option("-o,--output", out_file, "Write to this file instead of standard output");
+
+  // Listed for --help; handled by forward_to_tool() before parsing.
+  app.add_subcommand("landmark", "Learn the landmark segment from a stereo pair of a template (agarre-landmark)")
+      ->allow_extras();
 
   std::string schema_out;
   auto* schema_cmd = app.add_subcommand("schema", "Write an XSD of task files for editor completion");
