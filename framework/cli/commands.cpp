@@ -183,10 +183,10 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
     }
   });
   // Hot swap: commands from the control socket and the console, the watch of files.
-  std::unique_ptr<HotSwap> hot_swap;
+  std::shared_ptr<HotSwap> hot_swap;  // shared with the console thread, which may outlive the run
   ControlServer control;
   if (!opts.control_socket.empty() || opts.console || opts.watch_period_s > 0.0) {
-    hot_swap = std::make_unique<HotSwap>(*task, exec, host, HotSwapOptions{opts.task_file, overrides, opts.watch_period_s});
+    hot_swap = std::make_shared<HotSwap>(*task, exec, host, HotSwapOptions{opts.task_file, overrides, opts.watch_period_s});
     if (opts.watch_period_s > 0.0)
       spdlog::info("watching the plugin libraries in use and the task's files every {} s", opts.watch_period_s);
   }
@@ -200,19 +200,19 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
   }
   if (opts.console) {
     // Detached: a blocking read of standard input cannot be interrupted; the process ends anyway.
-    std::thread([raw = hot_swap.get()] {
+    std::thread([swap = hot_swap] {
       for (std::string line; std::getline(std::cin, line);)
-        if (!line.empty()) std::cout << await_reply(raw->submit(line, "console")) << std::endl;
+        if (!line.empty()) std::cout << await_reply(swap->submit(line, "console")) << std::endl;
     }).detach();
   }
 
+  if (hot_swap) exec.set_idle_work([&] { hot_swap->apply_pending(); });
   g_running.store(&exec);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   auto last = std::chrono::steady_clock::now();
   const auto t0 = last;
   const RunResult r = exec.run([&](const CycleReport& rep) {
-    if (hot_swap) hot_swap->apply_pending();
     if (opts.quiet) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last < std::chrono::seconds(1)) return;
@@ -221,6 +221,7 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
     spdlog::info("cycle {}{}  task time {:.2f} s  step {:.3f} ms", rep.cycle + 1, total, rep.time_s, rep.compute_s * 1e3);
   });
   g_running.store(nullptr);
+  if (hot_swap) hot_swap->close();  // before the control thread is joined: it may be waiting on a reply
   control.stop();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   spdlog::info("stopped after {} cycles ({}), task time {:.2f} s, wall {:.2f} s, median cycle {:.3f} ms, max {:.3f} ms, {} overrun(s), {} failure(s)",

@@ -153,12 +153,21 @@ void Executor::request_stop(std::string reason) {
   if (!stop_requested_.exchange(true)) stop_reason_ = std::move(reason);
 }
 
+void Executor::wake() {
+  {
+    std::lock_guard lock(wake_mutex_);
+    wake_pending_ = true;
+  }
+  wake_cv_.notify_one();
+}
+
 std::optional<std::string> Executor::replace(std::size_t node, ComponentHandle replacement,
                                              const Task::ReplacementOptions& options,
                                              std::vector<std::string>* not_carried) {
   if (node >= task_.nodes().size()) return "no such component";
   if (!replacement) return "no replacement given";
-  if (auto err = task_.prepare_replacement(node, *replacement, options, not_carried)) return err;
+  if (!options.prepared)
+    if (auto err = task_.prepare_replacement(node, *replacement, options, not_carried)) return err;
   if (started_) {
     Status st;
     try {
@@ -220,6 +229,7 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
       request_stop("duration");
       break;
     }
+    if (idle_work_) idle_work_();
     const auto begin = clock::now();
     const auto cycle_no = cycle_;
     step_cycle(t);
@@ -234,7 +244,13 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
         rep.overrun = true;
         ++result.overruns;
       } else {
-        std::this_thread::sleep_until(deadline);
+        std::unique_lock lock(wake_mutex_);
+        while (wake_cv_.wait_until(lock, deadline, [&] { return wake_pending_; })) {
+          wake_pending_ = false;
+          lock.unlock();
+          if (idle_work_) idle_work_();
+          lock.lock();
+        }
       }
     }
     if (on_cycle) on_cycle(rep);

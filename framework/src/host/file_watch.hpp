@@ -26,6 +26,11 @@ class FileWatch {
     entries_ = std::move(next);
   }
 
+  // Takes a file's current state as seen (it was just read: a manual reload).
+  void rebase(const std::filesystem::path& file) {
+    if (auto it = entries_.find(file); it != entries_.end()) it->second = Entry{signature(file), {}, false};
+  }
+
   // The files that changed since they were last reported (or watched) and have not changed
   // since the previous poll.
   std::vector<std::filesystem::path> poll() {

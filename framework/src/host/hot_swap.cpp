@@ -86,10 +86,14 @@ HotSwap::HotSwap(Task& task, Executor& executor, PluginHost& host, HotSwapOption
   }
 }
 
-HotSwap::~HotSwap() {
-  // Requests nobody will apply any more get an answer, not a broken promise.
+// Requests nobody will apply any more get an answer, not a broken promise.
+HotSwap::~HotSwap() { close(); }
+
+void HotSwap::close() {
   std::lock_guard lock(mutex_);
+  closed_ = true;
   for (auto& p : queue_) p->reply.set_value("error: the task stopped before the request was applied");
+  queue_.clear();
 }
 
 std::future<std::string> HotSwap::submit(std::string command, std::string source) {
@@ -99,7 +103,12 @@ std::future<std::string> HotSwap::submit(std::string command, std::string source
   pending->submitted = std::chrono::steady_clock::now();
   auto future = pending->reply.get_future();
   std::lock_guard lock(mutex_);
+  if (closed_) {
+    pending->reply.set_value("error: the task has stopped");
+    return future;
+  }
   queue_.push_back(std::move(pending));
+  executor_.wake();  // applied in the idle time before the next cycle
   return future;
 }
 
@@ -249,14 +258,16 @@ std::string HotSwap::reload_library(const std::string& name, bool& ok) {
       return "'" + task_.nodes()[i].path + "': " + *why + "; the running build stays";
     changes.push_back({i, std::move(instance)});
   }
+  const fs::path staged_file = staged.file;
   host_.commit_library(std::move(staged));
   std::vector<std::string> swapped, failed;
   for (auto& c : changes) {
-    if (auto why = executor_.replace(c.node, std::move(c.instance)))
+    if (auto why = executor_.replace(c.node, std::move(c.instance), {true, {}, true}))
       failed.push_back(task_.nodes()[c.node].path + " (" + *why + ")");
     else
       swapped.push_back(task_.nodes()[c.node].path);
   }
+  if (watch_) watch_->rebase(staged_file);
   refresh_watch_list();
   ok = failed.empty();
   std::string out = "reloaded " + file.filename().string() + "; " + std::to_string(swapped.size()) +
@@ -323,7 +334,7 @@ std::string HotSwap::apply_task_file(bool& ok) {
   }
   std::vector<std::string> applied, failed;
   for (auto& c : changes) {
-    if (auto why = executor_.replace(c.node, std::move(c.instance), {false, {}})) {
+    if (auto why = executor_.replace(c.node, std::move(c.instance), {false, {}, true})) {
       failed.push_back(c.what + ": " + *why);
       continue;
     }

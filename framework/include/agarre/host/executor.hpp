@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -63,6 +64,11 @@ class Executor {
   RunResult run(const std::function<void(const CycleReport&)>& on_cycle = {});
   // Asks a running run() to stop after the current cycle (signal handlers, control channel).
   void request_stop(std::string reason);
+  // Work done by run() between two cycles (the hot swap): before every cycle, and, while a
+  // wall clock waits for the next period, as soon as wake() is called from any thread, so
+  // that a request is applied in the idle time rather than at the end of the wait.
+  void set_idle_work(std::function<void()> work) { idle_work_ = std::move(work); }
+  void wake();
 
   // Replaces a component between two cycles, handing its state over when it exports one.
   // `options` and `not_carried` as for Task::prepare_replacement. Nothing changes on failure.
@@ -95,6 +101,10 @@ class Executor {
   std::vector<std::uint64_t> failure_counts_;
   std::mutex failure_mutex_;
   std::vector<std::function<void(const Signal&)>> signal_callbacks_;
+  std::function<void()> idle_work_;
+  std::mutex wake_mutex_;
+  std::condition_variable wake_cv_;
+  bool wake_pending_ = false;
   std::atomic<bool> stop_requested_{false};
   std::string stop_reason_;
   std::mutex stop_mutex_;

@@ -61,6 +61,10 @@ class HotSwap {
   // "error: ..."), once the run loop has applied it.
   std::future<std::string> submit(std::string command, std::string source = "api");
 
+  // After the run: answers the queued requests and every later one with an error (the
+  // control thread and the console may outlive the run loop).
+  void close();
+
   // The run loop, between two cycles: applies the queued commands, then (when watching and
   // the poll period has passed) what changed on disk.
   void apply_pending();
@@ -100,6 +104,7 @@ class HotSwap {
   mutable std::mutex mutex_;  // guards queue_ and records_
   std::vector<std::unique_ptr<Pending>> queue_;
   std::vector<SwapRecord> records_;
+  bool closed_ = false;
 
   std::unique_ptr<FileWatch> watch_;
   std::chrono::steady_clock::time_point next_poll_;

@@ -60,6 +60,8 @@ class Task {
   struct ReplacementOptions {
     bool carry_parameters = true;
     std::vector<std::string> keep;
+    // Executor::replace: the caller has already prepared (and configured) the replacement.
+    bool prepared = false;
   };
   std::optional<std::string> prepare_replacement(std::size_t index, Component& replacement,
                                                  const ReplacementOptions& options,
