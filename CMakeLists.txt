@@ -15,7 +15,7 @@ option(AGARRE_WERROR "Treat warnings in agarre code as errors" OFF)
 option(AGARRE_WITH_VISION "Build the vision package (needs OpenCV videoio and highgui)" ON)
 option(AGARRE_WITH_GRASP "Build the grasp package (needs the vision package)" ON)
 option(AGARRE_WITH_TRACKING "Build the tracking package (grasp translation and tracking; needs the grasp package)" ON)
-option(AGARRE_WITH_CONTROL "Build the control package (work in progress, issue 6; needs the vision package)" OFF)
+option(AGARRE_WITH_CONTROL "Build the control package (target generation, visual servoing; needs the vision package)" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

@@ -13,8 +13,7 @@ endif()
 if(AGARRE_WITH_TRACKING AND AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
   add_subdirectory(tracking)
 endif()
-# The control package (issue 6: target generation, visual-servoing control law) is work in
-# progress: built only on request until it is done.
+# The control package (thesis ch. 6: target generation, visual-servoing control law).
 if(AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION)
   add_subdirectory(control)
 endif()

@@ -12,6 +12,8 @@ packages=(
   libeigen3-dev
   # tests and benchmarks
   catch2 libbenchmark-dev libxml2-utils
+  # the control law's peer test and benchmark against ViSP 3.5 (optional: skipped when absent)
+  libvisp-dev
   # fuzzing: clang with libFuzzer and the sanitizer runtimes
   clang libclang-rt-14-dev
 )

@@ -46,6 +46,13 @@ if(AGARRE_WITH_TRACKING AND TARGET agarre_tracking)
   agarre_add_contract_test(agarre_tracking)
 endif()
 
+if(AGARRE_WITH_CONTROL AND TARGET agarre_control)
+  # control.target_generator needs a landmark file (the simulated head's, in the source tree);
+  # control.visual_servo needs none (empty calibration: the simulated head, built in). With
+  # absent inputs the generator writes nothing and the servo only its "no_target" status.
+  agarre_add_contract_test(agarre_control SET control.target_generator.landmark=${AGARRE_SIM_LANDMARK})
+endif()
+
 # Each check of the kit, shown to fail on a fixture that breaks its rule.
 function(agarre_expect_contract_failure name fixture test_spec expected)
   add_test(NAME "contract kit: ${name}"
