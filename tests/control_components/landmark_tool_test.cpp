@@ -27,33 +27,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// A template's polygon (left camera frame) filled dark on a light background; a pixel belongs to
-// it when its centre is inside the projected polygon.
-cv::Mat render(const std::vector<Eigen::Vector3d>& polygon_left_m, vision::CameraSide side) {
-  const vision::StereoHead& head = testing::sim_head();
-  cv::Mat image(head.camera(side).height_px, head.camera(side).width_px, CV_8UC1, cv::Scalar(210));
-  std::vector<cv::Point2f> vertices;
-  for (const Eigen::Vector3d& p : polygon_left_m) {
-    const vision::Projection q = vision::project(head.camera(side), head.transfer(p, vision::CameraSide::left, side));
-    vertices.emplace_back(static_cast<float>(q.pixel.u_px), static_cast<float>(q.pixel.v_px));
-  }
-  const cv::Rect box = cv::boundingRect(vertices) & cv::Rect(0, 0, image.cols, image.rows);
-  for (int v = box.y; v < box.y + box.height; ++v)
-    for (int u = box.x; u < box.x + box.width; ++u)
-      if (cv::pointPolygonTest(vertices, cv::Point2f(static_cast<float>(u), static_cast<float>(v)), false) > 0)
-        image.at<std::uint8_t>(v, u) = 40;
-  return image;
-}
-
-// A 4 cm x 3 cm template 20 cm away, its bottom side from (0.01, 0.06) turned by `angle_deg`.
-std::vector<Eigen::Vector3d> template_corners(double angle_deg) {
-  const double a = angle_deg * std::numbers::pi / 180.0;
-  const Eigen::Vector3d bottom_left{0.01, 0.06, 0.2};
-  const Eigen::Vector3d along{std::cos(a), std::sin(a), 0.0};
-  const Eigen::Vector3d up{std::sin(a), -std::cos(a), 0.0};
-  return {bottom_left, bottom_left + 0.04 * along, bottom_left + 0.04 * along + 0.03 * up, bottom_left + 0.03 * up};
-}
-
 struct Run {
   int exit_code = -1;
   std::string output;  // stdout and stderr
@@ -79,9 +52,9 @@ double distance(const vision::Pixel& a, const vision::Pixel& b) { return std::hy
 TEST_CASE("agarre-landmark writes the landmark file of rendered template images", "[landmark_tool]") {
   const std::string dir = agarre::test::scratch_dir("control_components_landmark_tool");
   const double angle = 6.0;
-  const std::vector<Eigen::Vector3d> corners = template_corners(angle);
-  REQUIRE(cv::imwrite(dir + "/left.png", render(corners, vision::CameraSide::left)));
-  REQUIRE(cv::imwrite(dir + "/right.png", render(corners, vision::CameraSide::right)));
+  const std::vector<Eigen::Vector3d> corners = testing::template_corners(angle);
+  REQUIRE(cv::imwrite(dir + "/left.png", testing::render_template(corners, vision::CameraSide::left)));
+  REQUIRE(cv::imwrite(dir + "/right.png", testing::render_template(corners, vision::CameraSide::right)));
   const std::string out = dir + "/landmark.xml";
   const Run r =
       run_tool("--left '" + dir + "/left.png' --right '" + dir + "/right.png' --border bottom -o '" + out + "'", dir);
@@ -119,10 +92,10 @@ TEST_CASE("agarre-landmark writes the landmark file of rendered template images"
 
 TEST_CASE("agarre-landmark refuses bad input with exit codes 1 and 2, naming the files", "[landmark_tool]") {
   const std::string dir = agarre::test::scratch_dir("control_components_landmark_tool_errors");
-  const std::vector<Eigen::Vector3d> corners = template_corners(0.0);
+  const std::vector<Eigen::Vector3d> corners = testing::template_corners(0.0);
   const std::string left = dir + "/left.png", right = dir + "/right.png", blank = dir + "/blank.png";
-  REQUIRE(cv::imwrite(left, render(corners, vision::CameraSide::left)));
-  REQUIRE(cv::imwrite(right, render(corners, vision::CameraSide::right)));
+  REQUIRE(cv::imwrite(left, testing::render_template(corners, vision::CameraSide::left)));
+  REQUIRE(cv::imwrite(right, testing::render_template(corners, vision::CameraSide::right)));
   REQUIRE(cv::imwrite(blank, cv::Mat(480, 640, CV_8UC1, cv::Scalar(210))));
   const std::string pair = "--left '" + left + "' --right '" + right + "' ";
 

@@ -17,43 +17,15 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-// The projections of a 3D polygon (left camera frame) filled into a 640x480 grey image: a pixel
-// is the template's when its centre is inside the projected polygon (pixel.hpp's convention;
-// cv::fillPoly also fills the pixels an edge only touches, which would bias the test by half a pixel).
-cv::Mat render(const std::vector<Eigen::Vector3d>& polygon_left_m, vision::CameraSide side) {
-  const vision::StereoHead& head = testing::sim_head();
-  cv::Mat image(head.camera(side).height_px, head.camera(side).width_px, CV_8UC1, cv::Scalar(210));
-  std::vector<cv::Point2f> vertices;
-  for (const Eigen::Vector3d& p : polygon_left_m) {
-    const vision::Projection q = vision::project(head.camera(side), head.transfer(p, vision::CameraSide::left, side));
-    vertices.emplace_back(static_cast<float>(q.pixel.u_px), static_cast<float>(q.pixel.v_px));
-  }
-  const cv::Rect box = cv::boundingRect(vertices) & cv::Rect(0, 0, image.cols, image.rows);
-  for (int v = box.y; v < box.y + box.height; ++v)
-    for (int u = box.x; u < box.x + box.width; ++u)
-      if (cv::pointPolygonTest(vertices, cv::Point2f(static_cast<float>(u), static_cast<float>(v)), false) > 0)
-        image.at<std::uint8_t>(v, u) = 40;
-  return image;
-}
-
-// A 4 cm x 3 cm template 20 cm away, its bottom side from (x0, 0.06) turned by `angle_deg`.
-std::vector<Eigen::Vector3d> template_corners_3d(double angle_deg) {
-  const double a = angle_deg * std::numbers::pi / 180.0;
-  const Eigen::Vector3d bottom_left{0.01, 0.06, 0.2};
-  const Eigen::Vector3d along{std::cos(a), std::sin(a), 0.0};
-  const Eigen::Vector3d up{std::sin(a), -std::cos(a), 0.0};
-  return {bottom_left, bottom_left + 0.04 * along, bottom_left + 0.04 * along + 0.03 * up, bottom_left + 0.03 * up};
-}
-
 double distance(const vision::Pixel& a, const vision::Pixel& b) { return std::hypot(a.u_px - b.u_px, a.v_px - b.v_px); }
 
 }  // namespace
 
 TEST_CASE("the landmark is the template's side closest to the finger border, within the pixel quantization") {
   const double angle = GENERATE(0.0, 8.0, -12.0);
-  const std::vector<Eigen::Vector3d> corners = template_corners_3d(angle);
-  const cv::Mat left = render(corners, vision::CameraSide::left);
-  const cv::Mat right = render(corners, vision::CameraSide::right);
+  const std::vector<Eigen::Vector3d> corners = testing::template_corners(angle);
+  const cv::Mat left = testing::render_template(corners, vision::CameraSide::left);
+  const cv::Mat right = testing::render_template(corners, vision::CameraSide::right);
   const LandmarkProcedureResult r = learn_landmark(left, right, testing::sim_head(), ImageBorder::bottom);
   INFO("angle " << angle << ": " << r.error);
   REQUIRE(r.landmark);
@@ -73,9 +45,9 @@ TEST_CASE("the landmark is the template's side closest to the finger border, wit
 }
 
 TEST_CASE("another border selects another side of the same template") {
-  const std::vector<Eigen::Vector3d> corners = template_corners_3d(5.0);
-  const cv::Mat left = render(corners, vision::CameraSide::left);
-  const cv::Mat right = render(corners, vision::CameraSide::right);
+  const std::vector<Eigen::Vector3d> corners = testing::template_corners(5.0);
+  const cv::Mat left = testing::render_template(corners, vision::CameraSide::left);
+  const cv::Mat right = testing::render_template(corners, vision::CameraSide::right);
   const LandmarkProcedureResult r = learn_landmark(left, right, testing::sim_head(), ImageBorder::top);
   REQUIRE(r.landmark);
   // The top side runs from corner 3 (left) to corner 2 (right) of the template.
@@ -88,9 +60,9 @@ TEST_CASE("another border selects another side of the same template") {
 
 TEST_CASE("unusable template images are refused with a reason naming the image") {
   const vision::StereoHead& head = testing::sim_head();
-  const std::vector<Eigen::Vector3d> corners = template_corners_3d(0.0);
-  const cv::Mat good = render(corners, vision::CameraSide::left);
-  const cv::Mat good_right = render(corners, vision::CameraSide::right);
+  const std::vector<Eigen::Vector3d> corners = testing::template_corners(0.0);
+  const cv::Mat good = testing::render_template(corners, vision::CameraSide::left);
+  const cv::Mat good_right = testing::render_template(corners, vision::CameraSide::right);
 
   const cv::Mat blank(480, 640, CV_8UC1, cv::Scalar(128));
   CHECK_THAT(learn_landmark(good, blank, head, ImageBorder::bottom).error,
@@ -101,13 +73,13 @@ TEST_CASE("unusable template images are refused with a reason naming the image")
              Contains("the left image is 320x240, the calibration's camera 640x480"));
 
   const std::vector<Eigen::Vector3d> triangle{{0.0, 0.06, 0.2}, {0.05, 0.06, 0.2}, {0.02, 0.02, 0.2}};
-  CHECK_THAT(learn_landmark(render(triangle, vision::CameraSide::left), render(triangle, vision::CameraSide::right),
+  CHECK_THAT(learn_landmark(testing::render_template(triangle, vision::CameraSide::left), testing::render_template(triangle, vision::CameraSide::right),
                             head, ImageBorder::bottom)
                  .error,
              Contains("found 3 corners"));
 
   const std::vector<Eigen::Vector3d> cut{{0.01, 0.06, 0.2}, {0.05, 0.06, 0.2}, {0.05, -0.2, 0.2}, {0.01, -0.2, 0.2}};
-  CHECK_THAT(learn_landmark(render(cut, vision::CameraSide::left), render(cut, vision::CameraSide::right), head,
+  CHECK_THAT(learn_landmark(testing::render_template(cut, vision::CameraSide::left), testing::render_template(cut, vision::CameraSide::right), head,
                             ImageBorder::bottom)
                  .error,
              Contains("touches the border in the left image"));

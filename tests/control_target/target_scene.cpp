@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <opencv2/imgproc.hpp>
+
 #include "agarre/vision/projection.hpp"
 #include "control_scene.hpp"
 
@@ -67,6 +69,30 @@ std::unique_ptr<ObjectViews> observe(const PlanarObject& object) {
   views->view.left_contour = views->left_contour;
   views->view.right_contour = views->right_contour;
   return views;
+}
+
+std::vector<Eigen::Vector3d> template_corners(double angle_deg) {
+  const double a = angle_deg * std::numbers::pi / 180.0;
+  const Eigen::Vector3d bottom_left{0.01, 0.06, 0.2};
+  const Eigen::Vector3d along{std::cos(a), std::sin(a), 0.0};
+  const Eigen::Vector3d up{std::sin(a), -std::cos(a), 0.0};
+  return {bottom_left, bottom_left + 0.04 * along, bottom_left + 0.04 * along + 0.03 * up, bottom_left + 0.03 * up};
+}
+
+cv::Mat render_template(const std::vector<Eigen::Vector3d>& polygon_left_m, vision::CameraSide side) {
+  const vision::StereoHead& head = sim_head();
+  cv::Mat image(head.camera(side).height_px, head.camera(side).width_px, CV_8UC1, cv::Scalar(210));
+  std::vector<cv::Point2f> vertices;
+  for (const Eigen::Vector3d& p : polygon_left_m) {
+    const vision::Projection q = vision::project(head.camera(side), head.transfer(p, vision::CameraSide::left, side));
+    vertices.emplace_back(static_cast<float>(q.pixel.u_px), static_cast<float>(q.pixel.v_px));
+  }
+  const cv::Rect box = cv::boundingRect(vertices) & cv::Rect(0, 0, image.cols, image.rows);
+  for (int v = box.y; v < box.y + box.height; ++v)
+    for (int u = box.x; u < box.x + box.width; ++u)
+      if (cv::pointPolygonTest(vertices, cv::Point2f(static_cast<float>(u), static_cast<float>(v)), false) > 0)
+        image.at<std::uint8_t>(v, u) = 40;
+  return image;
 }
 
 }  // namespace agarre::control::testing

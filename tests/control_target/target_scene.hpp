@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
 #include <opencv2/core/types.hpp>
 
 #include "agarre/control/grasp_aligned_box.hpp"
@@ -21,6 +22,14 @@
 namespace agarre::control::testing {
 
 const vision::StereoHead& sim_head();
+
+// The landmark template of algorithm 6.1: a 4 cm x 3 cm rectangle 20 cm away, its bottom side
+// from (0.01, 0.06) turned by `angle_deg` (left camera frame).
+std::vector<Eigen::Vector3d> template_corners(double angle_deg);
+// A 3D polygon (left camera frame) filled dark (40) on a light (210) 640x480 image of one camera:
+// a pixel is the polygon's when its centre is inside the projection (pixel.hpp's convention;
+// cv::fillPoly also fills the pixels an edge only touches, which would bias by half a pixel).
+cv::Mat render_template(const std::vector<Eigen::Vector3d>& polygon_left_m, vision::CameraSide side);
 
 // The landmark of the scene (or another segment) in both images.
 LandmarkImage landmark_image(const Eigen::Vector3d& p1_left_m, const Eigen::Vector3d& p2_left_m,
