@@ -79,7 +79,8 @@ TEST_CASE("a relative threshold: a singular value just above it is kept, just be
   l(5, 5) = 2e-6;
   CHECK(PseudoInverse<6>(1e-6).compute(l).rank == 6);
   l(5, 5) = 0.5e-6;
-  const auto& r = PseudoInverse<6>(1e-6).compute(l);
+  PseudoInverse<6> pinv(1e-6);  // the result lives in the object: keep it alive
+  const auto& r = pinv.compute(l);
   CHECK(r.rank == 5);
   CHECK(r.pseudo_inverse(5, 5) == 0.0);
 }

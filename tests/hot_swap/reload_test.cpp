@@ -235,6 +235,14 @@ TEST_CASE("1000 reloads in a loop: no growth in mapped libraries or memory", "[r
             << " MiB (growth " << growth_mib << " MiB); at most " << max_mapped << " mapped fixture file(s)\n";
   CHECK(max_mapped == 1);
   CHECK(mapped_files("swap_fixture") == 1);
+#if defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer RSS says nothing: freed memory waits in its quarantine, and every
+  // load of a library at a new address adds new stack traces to its never-freed stack depot
+  // (measured: +600 MiB over 1000 reloads; LeakSanitizer reports no leak). The mappings above
+  // are what shows the old builds going away.
+  WARN("RSS growth not checked under AddressSanitizer: " << growth_mib << " MiB");
+#else
   CHECK(growth_mib < 4.0);
+#endif
   CHECK(rig.swap().records().size() == 1050);
 }
