@@ -16,6 +16,7 @@ option(AGARRE_WITH_VISION "Build the vision package (needs OpenCV videoio and hi
 option(AGARRE_WITH_GRASP "Build the grasp package (needs the vision package)" ON)
 option(AGARRE_WITH_TRACKING "Build the tracking package (grasp translation and tracking; needs the grasp package)" ON)
 option(AGARRE_WITH_CONTROL "Build the control package (target generation, visual servoing; needs the vision package)" ON)
+option(AGARRE_WITH_SIM "Build the Bullet simulation and its plugin (needs the vision package, Bullet, urdfdom, KDL, EGL/OSMesa)" ON)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -41,6 +42,9 @@ include(AgarreAlgorithmLibrary)
 
 add_subdirectory(framework)
 add_subdirectory(plugins)
+if(AGARRE_WITH_SIM AND AGARRE_WITH_VISION)
+  add_subdirectory(sim)
+endif()
 
 if(AGARRE_BUILD_TESTS)
   enable_testing()

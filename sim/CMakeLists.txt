@@ -1,0 +1,22 @@
+# The simulation (DESIGN.md "Simulation", issue 7): a Bullet scene with a table, objects made
+# from 2D shapes, a URDF arm with a parallel-jaw gripper, and a stereo head rendered offscreen.
+#   geometry/    polygons with holes, convex decomposition, extrusion, mass properties (no Bullet)
+#   render/      the offscreen renderer (EGL surfaceless, EGL device, OSMesa)
+#   physics/     the Bullet world: table, objects, arm (urdfdom -> btMultiBody), gripper, kinematics (KDL)
+#   scene/       the scene file (XML) and its random variation
+#   components/  the sim plugin (agarre_sim): world, stereo head, arm, gripper, contacts, ground truth
+#   objects/     the object library; robots/ the arm's URDF; scenes/ scene files
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+foreach(part geometry render physics scene components tools)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
+set(AGARRE_SIM_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "Source folder of the simulation (objects, robots, scenes)")
+foreach(data objects robots scenes)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${data})
+    install(DIRECTORY ${data}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/sim/${data})
+  endif()
+endforeach()
