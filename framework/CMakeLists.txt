@@ -15,6 +15,8 @@ add_library(agarre_framework SHARED
   src/host/control_channel.cpp
   src/host/recording.cpp
   src/host/reference.cpp
+  src/host/sequencer.cpp
+  src/host/sequencing.cpp
 )
 add_library(agarre::framework ALIAS agarre_framework)
 set_target_properties(agarre_framework PROPERTIES OUTPUT_NAME agarre EXPORT_NAME framework

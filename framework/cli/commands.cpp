@@ -102,6 +102,32 @@ nlohmann::json swaps_json(const std::vector<SwapRecord>& records) {
   return out;
 }
 
+nlohmann::json sequencer_json(const SequencerReport& r) {
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& v : r.history) {
+    nlohmann::json h{{"state", v.state}, {"entered_cycle", v.entered_cycle}, {"entered_time_s", v.entered_time_s}};
+    if (v.left) {
+      h["left_cycle"] = v.left->cycle;
+      h["left_time_s"] = v.left->time_s;
+      h["event"] = v.left->event;
+      h["signal"] = v.left->signal;
+      h["component"] = v.left->component;
+      h["detail"] = v.left->detail;
+      h["to"] = v.left->to;
+    }
+    history.push_back(std::move(h));
+  }
+  return {{"name", r.name},   {"type", r.type},         {"outcome", r.outcome},
+          {"reason", r.reason}, {"final_state", r.final_state}, {"history", std::move(history)}};
+}
+
+// "[12.3 s] grasp_approach -> final_close (converged from approach/law)"
+std::string transition_line(const SequencerTransition& t) {
+  const std::string how = t.signal == t.event ? t.event : t.event + ", signal '" + t.signal + "'";
+  return fmt::format("[{:.1f} s] {} -> {} ({} from {}{})", t.time_s, t.from, t.to, how, t.component,
+                     t.detail.empty() ? "" : ": " + t.detail);
+}
+
 }  // namespace
 
 int ctl_command(const CtlOptions& opts) {
@@ -182,6 +208,10 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
       spdlog::info("[{}] cycle {}: signal '{}'{}", sig.component, sig.cycle, sig.name, sig.detail.empty() ? "" : ": " + sig.detail);
     }
   });
+  if (const auto* seq = task->sequencer()) {
+    spdlog::info("sequencer '{}' ({}): starts in '{}'", seq->name, seq->type, seq->sequencer().initial_state());
+    exec.on_transition([](const SequencerTransition& t) { spdlog::info("{}", transition_line(t)); });
+  }
   // Hot swap: commands from the control socket and the console, the watch of files.
   std::shared_ptr<HotSwap> hot_swap;  // shared with the console thread, which may outlive the run
   ControlServer control;
@@ -227,6 +257,12 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
   spdlog::info("stopped after {} cycles ({}), task time {:.2f} s, wall {:.2f} s, median cycle {:.3f} ms, max {:.3f} ms, {} overrun(s), {} failure(s)",
                r.cycles, r.stop_reason, r.time_s, wall, r.median_compute_s * 1e3, r.max_compute_s * 1e3, r.overruns,
                r.failures.size());
+  if (r.sequencer) {
+    const auto line = fmt::format("sequencer '{}': {} in '{}': {}", r.sequencer->name, r.sequencer->outcome, r.sequencer->final_state,
+                                  r.sequencer->reason);
+    if (r.sequencer->outcome == "failed") spdlog::error("{}", line);
+    else spdlog::info("{}", line);
+  }
   if (!opts.report_file.empty()) {
     nlohmann::json j{{"task", s.name},          {"file", opts.task_file},         {"cycles", r.cycles},
                      {"task_time_s", r.time_s}, {"wall_time_s", wall},            {"stop_reason", r.stop_reason},
@@ -236,8 +272,14 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
     for (const auto& sig : r.signals)
       j["signals"].push_back({{"component", sig.component}, {"name", sig.name}, {"detail", sig.detail}, {"cycle", sig.cycle}, {"time_s", sig.time_s}});
     if (hot_swap) j["swaps"] = swaps_json(hot_swap->records());
+    if (r.sequencer) {
+      j["sequencer"] = sequencer_json(*r.sequencer);
+      j["outcome"] = r.sequencer->outcome;
+    }
     if (write_out(opts.report_file, j.dump(2) + "\n") != exit_ok) return exit_run_failed;
   }
+  // A mission's failure is the run's failure.
+  if (r.sequencer && r.sequencer->outcome == "failed") return exit_run_failed;
   return r.ok() ? exit_ok : exit_run_failed;
 }
 
@@ -249,9 +291,11 @@ int plugins_command(const CommonOptions& common, bool verbose) {
   host.discover(diags);
   std::size_t width = 0;
   for (const auto* t : host.types()) width = std::max(width, t->type_name.size());
-  for (const auto* t : host.types())
-    std::cout << t->type_name << std::string(width + 2 - t->type_name.size(), ' ') << to_string(t->manifest.kind())
-              << std::string(10 - to_string(t->manifest.kind()).size(), ' ') << t->summary << "\n";
+  for (const auto* t : host.types()) {
+    const std::string kind = is_sequencer_type(*t) ? "sequencer" : std::string(to_string(t->manifest.kind()));
+    std::cout << t->type_name << std::string(width + 2 - t->type_name.size(), ' ') << kind
+              << std::string(kind.size() < 10 ? 10 - kind.size() : 1, ' ') << t->summary << "\n";
+  }
   if (verbose) {
     std::cout << "\nsearch path:\n";
     for (const auto& p : host.search_paths()) std::cout << "  " << p.string() << "\n";
@@ -286,7 +330,17 @@ int describe_command(const CommonOptions& common, const std::string& what, bool 
               << "; 'agarre plugins' lists the known types\n";
     return exit_not_found;
   }
-  return write_out(out_file, markdown ? describe_markdown(*t) : describe_text(*t));
+  std::string text = markdown ? describe_markdown(*t) : describe_text(*t);
+  // A sequencer's machine: its states and events, which the XML binds (docs/task-xml.md#sequencer).
+  std::string error;
+  if (const ComponentHandle c = make_instance(*t, error); c && as_sequencer(c.get())) {
+    // The reference calls a port-less type a sensor; its kind is sequencer.
+    const std::string from = markdown ? " — sensor\n" : " (sensor)\n";
+    const std::string to = markdown ? " — sequencer\n" : " (sequencer)\n";
+    if (const auto at = text.find(from); at != std::string::npos) text.replace(at, from.size(), to);
+    text += (markdown ? "\n```\n" : "\n") + describe_sequencer_text(*as_sequencer(c.get())) + (markdown ? "```\n" : "");
+  }
+  return write_out(out_file, text);
 }
 
 int schema_command(const CommonOptions& common, const std::string& out_file) {

@@ -39,6 +39,8 @@ std::vector<std::vector<std::size_t>> undelayed_successors(const Task& task) {
 Executor::Executor(Task& task) : task_(task) {
   for (const auto& n : task_.nodes()) sinks_.push_back(std::make_unique<NodeSink>(n.path));
   failure_counts_.assign(task_.nodes().size(), 0);
+  active_.assign(task_.nodes().size(), 1);
+  if (task_.sequencer()) sequencer_ = std::make_unique<SequencerRun>(*task_.sequencer());
   const unsigned threads = task_.settings().threads;
   std::size_t widest = 0;
   for (const auto& l : task_.levels()) widest = std::max(widest, l.size());
@@ -64,12 +66,28 @@ Status Executor::start() {
       return Status::refuse("component '" + node.path + "' (" + node.type + ") did not start: " + st.message);
     }
   }
+  if (sequencer_) {
+    // The machine enters its initial state before the first cycle, at the time it will run at.
+    const auto& s = task_.settings();
+    const ClockSource* sim = s.clock == ClockMode::lockstep ? task_.nodes()[s.clock_source].component->clock_source() : nullptr;
+    if (auto st = sequencer_->start(sim ? sim->now_s() : static_cast<double>(cycle_) * s.period_s); !st) {
+      for (auto it = order.rbegin(); it != order.rend(); ++it) task_.nodes()[*it].component->stop();
+      return st;
+    }
+    apply_sequencer_mask();
+  }
   started_ = true;
   return Status::success();
 }
 
+void Executor::apply_sequencer_mask() {
+  const auto& mask = sequencer_->mask();
+  for (std::size_t i = 0; i < active_.size(); ++i) active_[i] = mask[i] ? 1 : 0;
+}
+
 void Executor::stop() {
   if (!started_) return;
+  if (sequencer_) sequencer_->stop();
   const auto& order = task_.order();
   for (auto it = order.rbegin(); it != order.rend(); ++it) {
     try {
@@ -84,6 +102,7 @@ void Executor::stop() {
 void Executor::step_node(std::size_t i, const StepContext& base) {
   Component& c = *task_.nodes()[i].component;
   c.begin_cycle(Stamp{cycle_, time_s_});
+  if (!active_[i]) return;  // outputs cleared above: absent downstream
   const StepContext ctx(base.cycle(), base.time_s(), base.period_s(), *sinks_[i]);
   const auto fail = [&](std::string what) {
     for (auto& o : c.outputs()) o->clear();  // no half-written values downstream
@@ -138,6 +157,14 @@ void Executor::finish_cycle() {
     if (s.name == signal::done) request_stop("done signal from " + s.component);
     if (s.name == signal::failed && task_.settings().on_error == ErrorPolicy::stop_run)
       request_stop("failure in " + s.component + ": " + s.detail);
+  }
+  if (sequencer_ && sequencer_->started() && !sequencer_->finished()) {
+    sequencer_->end_of_cycle(cycle_signals_, cycle_, time_s_);
+    apply_sequencer_mask();  // between cycles: the next cycle steps the new state's behaviors
+    if (sequencer_->finished()) {
+      const auto& r = sequencer_->report();
+      request_stop("sequencer '" + r.name + "' reached '" + r.final_state + "' (" + r.outcome + "): " + r.reason);
+    }
   }
   // A run keeps its first kMaxKeptSignals signals for the report; later ones are counted,
   // so memory stays bounded however long the run.
@@ -262,6 +289,7 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
   result.failures = failures_;
   result.signals = all_signals_;
   result.dropped_signals = dropped_signals_;
+  if (sequencer_) result.sequencer = sequencer_->final_report(stop_reason_);
   if (!compute.empty()) {
     std::nth_element(compute.begin(), compute.begin() + static_cast<std::ptrdiff_t>(compute.size() / 2), compute.end());
     result.median_compute_s = compute[compute.size() / 2];

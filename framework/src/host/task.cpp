@@ -5,6 +5,7 @@
 #include <queue>
 #include <set>
 
+#include "agarre/host/sequencing.hpp"
 #include "agarre/host/xml_loader.hpp"
 
 namespace agarre {
@@ -120,6 +121,11 @@ bool instantiate(const FlatNode& fn, PluginHost& host, TaskNode& out, Diagnostic
     diags.error(fn.where, describe(out) + " threw while configuring: " + e.what());
     return false;
   }
+  if (as_sequencer(out.component.get())) {
+    diags.error(fn.where, "'" + fn.type + "' is a sequencer, not a component (component '" + fn.path + "')",
+                "bind it with <sequencer name=\"...\" type=\"" + fn.type + "\"> (docs/task-xml.md#sequencer)");
+    return false;
+  }
   const auto diffs = interface_differences(type->manifest, out.component->interface_info(), false);
   if (!diffs.empty()) {
     diags.error(fn.where, describe(out) + " does not match its manifest (" + type->library.string() + "): " + join(diffs, "; "),
@@ -172,6 +178,8 @@ std::unique_ptr<Task> Task::build(const TaskDef& def, PluginHost& host, const st
       task->settings_.clock_source = idx;
     }
   }
+  if (def.sequencer)
+    task->sequencer_ = bind_sequencer(*def.sequencer, g, task->nodes_, task->settings_, host, diags);
   if (!all_made || !wired || !scheduled || diags.has_errors()) return nullptr;
   return task;
 }

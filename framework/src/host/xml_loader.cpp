@@ -365,11 +365,91 @@ class Reader {
           else if (s == "stop") task.on_error = ErrorPolicy::stop_run;
           else diags_.error(at(file, e), "on_error must be 'continue' or 'stop', got '" + std::string(s) + "'");
         }
+      } else if (n == "sequencer") {
+        if (task.sequencer) {
+          diags_.error(at(file, e), "<sequencer> is given twice (first at line " + std::to_string(task.sequencer->where.line) +
+                                        "): a task has at most one sequencer");
+          continue;
+        }
+        task.sequencer = read_sequencer(e, file);
       } else {
-        diags_.error(at(file, e), "unknown element <" + std::string(n) + "> in a task",
-                     hint_or_list(std::string(n), {"plugins", "clock", "run", "executor", "component", "composite", "connect"}, "elements"));
+        // A near miss of <sequencer> gets its hint; the list stays the graph and settings elements
+        // (tests/xml/cases/unknown_element.xml pins its text).
+        const std::vector<std::string> listed{"plugins", "clock", "run", "executor", "component", "composite", "connect"};
+        std::string hint = did_you_mean(std::string(n), {"sequencer"});
+        if (hint.empty()) hint = hint_or_list(std::string(n), listed, "elements");
+        diags_.error(at(file, e), "unknown element <" + std::string(n) + "> in a task", hint);
       }
     }
+  }
+
+  // <sequencer name type> with <param>, <state name behaviors timeout_s>, <event name signal>.
+  // Names are checked against the machine and the task later (sequencing.cpp); here the syntax.
+  SequencerDecl read_sequencer(const XMLElement* e, const std::string& file) {
+    SequencerDecl seq;
+    seq.where = at(file, e);
+    check_attributes(e, file, {"name", "type"});
+    seq.name = e->Attribute("name") ? e->Attribute("name") : "sequencer";
+    if (!valid_id(seq.name)) diags_.error(seq.where, "invalid sequencer name '" + seq.name + "': use letters, digits, '_' and '-' only");
+    if (auto type = required(e, file, "type")) seq.type = *type;
+    std::map<std::string, int> states_seen, events_seen;
+    const auto once = [&](std::map<std::string, int>& seen, const XMLElement* c, const std::string& what, const std::string& name) {
+      if (auto [it, fresh] = seen.emplace(name, c->GetLineNum()); !fresh) {
+        diags_.error(at(file, c), what + " '" + name + "' is bound twice (first at line " + std::to_string(it->second) + ")");
+        return false;
+      }
+      return true;
+    };
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      const std::string_view n = c->Name();
+      const auto where = at(file, c);
+      if (n == "param") {
+        check_attributes(c, file, {"name", "value"});
+        auto name = required(c, file, "name");
+        const char* value = c->Attribute("value");
+        if (!value) {
+          diags_.error(where, "<param> needs a 'value' attribute");
+          continue;
+        }
+        if (!name) continue;
+        for (const auto& p : seq.params)
+          if (p.name == *name)
+            diags_.error(where, "parameter '" + *name + "' is set twice (first at line " + std::to_string(p.where.line) + ")");
+        seq.params.push_back({*name, value, where});
+      } else if (n == "state") {
+        check_attributes(c, file, {"name", "behaviors", "timeout_s"});
+        auto name = required(c, file, "name");
+        if (!name || !once(states_seen, c, "state", *name)) continue;
+        SequencerStateDecl st{*name, {}, std::nullopt, where};
+        std::istringstream is(c->Attribute("behaviors") ? c->Attribute("behaviors") : "");
+        for (std::string b; is >> b;) st.behaviors.push_back(b);
+        if (const char* t = c->Attribute("timeout_s")) {
+          if (const auto v = number(t); v && *v > 0) st.timeout_s = *v;
+          else diags_.error(where, "timeout_s must be a positive number of seconds, got '" + std::string(t) + "'");
+        }
+        seq.states.push_back(std::move(st));
+      } else if (n == "event") {
+        check_attributes(c, file, {"name", "signal"});
+        auto name = required(c, file, "name");
+        auto signal = required(c, file, "signal");
+        if (!name || !signal || !once(events_seen, c, "event", *name)) continue;
+        SequencerEventDecl ev{*name, {}, where};
+        std::istringstream is(*signal);
+        for (std::string ref; is >> ref;) {
+          const auto colon = ref.rfind(':');
+          if (colon == std::string::npos || colon == 0 || colon + 1 == ref.size()) {
+            diags_.error(where, "'signal' must be 'component:signal' (or '*:signal' for any component), got '" + ref + "'");
+            continue;
+          }
+          ev.signals.push_back({ref.substr(0, colon), ref.substr(colon + 1)});
+        }
+        seq.events.push_back(std::move(ev));
+      } else {
+        diags_.error(where, "unknown element <" + std::string(n) + "> in a <sequencer>",
+                     hint_or_list(std::string(n), {"param", "state", "event"}, "elements"));
+      }
+    }
+    return seq;
   }
 
   void read_composite(const XMLElement* root, const std::string& file, CompositeDef& def) {

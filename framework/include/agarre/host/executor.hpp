@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "agarre/host/sequencing.hpp"
 #include "agarre/host/task.hpp"
 
 namespace agarre {
@@ -40,6 +41,8 @@ struct RunResult {
   std::uint64_t overruns = 0;
   double median_compute_s = 0.0;  // over the last Executor::kTimingWindow cycles
   double max_compute_s = 0.0;
+  // The task's <sequencer>: its outcome (a terminal state ends the run) and state history.
+  std::optional<SequencerReport> sequencer;
   bool ok() const { return failures.empty(); }
 };
 
@@ -83,10 +86,24 @@ class Executor {
   // Called for every signal as cycles complete (a sequencer subscribes here).
   void on_signal(std::function<void(const Signal&)> cb) { signal_callbacks_.push_back(std::move(cb)); }
 
+  // Activation mask: an inactive node is not stepped; its outputs are absent, so downstream
+  // sees absence. Set between cycles (it takes effect at the next one); the same with any
+  // number of threads. The task's sequencer sets it at every change of state.
+  void set_active(std::size_t node, bool active) { active_.at(node) = active; }
+  bool active(std::size_t node) const { return active_.at(node) != 0; }
+  // The task's sequencer, running beside the cycles (null without <sequencer>).
+  SequencerRun* sequencer() { return sequencer_.get(); }
+  const SequencerRun* sequencer() const { return sequencer_.get(); }
+  // Called at every change of state of the sequencer (the console's progress lines).
+  void on_transition(std::function<void(const SequencerTransition&)> cb) {
+    if (sequencer_) sequencer_->on_transition(std::move(cb));
+  }
+
  private:
   class NodeSink;
   void step_node(std::size_t i, const StepContext& base);
   void finish_cycle();
+  void apply_sequencer_mask();
 
   Task& task_;
   std::vector<std::unique_ptr<NodeSink>> sinks_;
@@ -108,6 +125,8 @@ class Executor {
   std::atomic<bool> stop_requested_{false};
   std::string stop_reason_;
   std::mutex stop_mutex_;
+  std::vector<char> active_;  // per node; char, not vector<bool>: worker threads read it
+  std::unique_ptr<SequencerRun> sequencer_;
 };
 
 }  // namespace agarre

@@ -12,6 +12,8 @@
 
 namespace agarre {
 
+struct SequencerBinding;
+
 struct TaskNode {
   std::string path;
   std::string type;
@@ -50,6 +52,9 @@ class Task {
   const std::vector<std::size_t>& order() const { return order_; }
   const std::vector<std::vector<std::size_t>>& levels() const { return levels_; }
   std::size_t find(std::string_view path) const;  // nodes().size() when absent
+  // The <sequencer> of the task (sequencing.hpp), or null.
+  const SequencerBinding* sequencer() const { return sequencer_.get(); }
+  void set_sequencer(std::shared_ptr<SequencerBinding> s) { sequencer_ = std::move(s); }
 
   // Hot-swap seam, in two steps so that nothing changes until the replacement is known good:
   // prepare checks interfaces, carries parameters over by name and configures it;
@@ -85,6 +90,7 @@ class Task {
   TaskSettings settings_;
   std::vector<std::size_t> order_;
   std::vector<std::vector<std::size_t>> levels_;
+  std::shared_ptr<SequencerBinding> sequencer_;  // shared_ptr: the type may stay incomplete here
 };
 
 }  // namespace agarre

@@ -89,6 +89,36 @@ struct CompositeDef : GraphDef {
   std::vector<ExportedParam> params;
 };
 
+// <sequencer> (thesis §7.3): a state machine of a plugin, its states bound to the task's
+// behaviors and its events to component signals (docs/task-xml.md#sequencer).
+struct SignalRef {
+  std::string component;  // a node or composite path, or "*" for any component
+  std::string signal;
+  std::string str() const { return component + ":" + signal; }
+};
+
+struct SequencerStateDecl {
+  std::string name;
+  std::vector<std::string> behaviors;  // ids or paths of components and composites of the task
+  std::optional<double> timeout_s;
+  SourceLocation where;
+};
+
+struct SequencerEventDecl {
+  std::string name;
+  std::vector<SignalRef> signals;
+  SourceLocation where;
+};
+
+struct SequencerDecl {
+  std::string name;
+  std::string type;
+  std::vector<ParamAssignment> params;
+  std::vector<SequencerStateDecl> states;
+  std::vector<SequencerEventDecl> events;
+  SourceLocation where;
+};
+
 enum class ClockMode { wall, free, lockstep };
 enum class ErrorPolicy { continue_run, stop_run };
 
@@ -105,6 +135,7 @@ struct TaskDef : GraphDef {
   std::optional<double> duration_s;
   unsigned threads = 1;
   ErrorPolicy on_error = ErrorPolicy::continue_run;
+  std::optional<SequencerDecl> sequencer;  // at most one per task
 };
 
 }  // namespace agarre

@@ -1,0 +1,23 @@
+# Sequencer tests (issue 8, thesis §7.3): the grasp-mission machine driven through every
+# transition, the <sequencer> binding and its errors, activation masks in the executor, the run
+# report, and the arbiter's policies. A fixture plugin (seqtest.script) raises scripted signals.
+agarre_add_plugin(fixture_seqtest SOURCES script_component.cpp NO_INSTALL
+  OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+
+add_executable(agarre_sequencer_tests
+  machine_test.cpp
+  sequencer_run_test.cpp
+  binding_errors_test.cpp
+  arbiter_test.cpp
+  sequencer_support.cpp)
+target_link_libraries(agarre_sequencer_tests PRIVATE agarre_test_support agarre::sequencing_mission
+  agarre::sequencing_arbitration nlohmann_json::nlohmann_json)
+target_compile_definitions(agarre_sequencer_tests PRIVATE
+  SEQTEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"
+  AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
+agarre_set_warnings(agarre_sequencer_tests)
+add_dependencies(agarre_sequencer_tests agarre agarre_sequencing fixture_seqtest)
+catch_discover_tests(agarre_sequencer_tests TEST_PREFIX "sequencer: ")
+
+# The plugin contract kit on the sequencing package (the arbiter and the sequencer type).
+agarre_add_contract_test(agarre_sequencing)
