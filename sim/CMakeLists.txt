@@ -8,7 +8,7 @@
 #   objects/     the object library; robots/ the arm's URDF; scenes/ scene files
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-set(AGARRE_SIM_ALL_PARTS "geometry;render;physics;scene;components;tools" CACHE INTERNAL "The parts of sim/")
+set(AGARRE_SIM_ALL_PARTS "geometry;render;physics;scene;world;components;tools" CACHE INTERNAL "The parts of sim/")
 set(AGARRE_SIM_PARTS "${AGARRE_SIM_ALL_PARTS}" CACHE STRING
     "Parts of sim/ to build (all by default; a subset for work on one part)")
 foreach(part ${AGARRE_SIM_PARTS})

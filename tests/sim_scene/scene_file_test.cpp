@@ -33,7 +33,7 @@ TEST_CASE("a minimal scene takes the documented defaults") {
   const Scene& s = *load.scene;
   CHECK(s.seed == 1);
   CHECK(s.physics.time_step_s == Approx(1.0 / 240.0));
-  CHECK(s.robot.mode == RobotMode::arm);
+  CHECK(s.robot.mode == SceneRobotMode::arm);
   REQUIRE(s.objects.size() == 1);
   CHECK(s.objects[0].file == (kData / "some_object.xml").lexically_normal());
   CHECK_FALSE(s.variation.any());
@@ -61,7 +61,7 @@ TEST_CASE("every element of a full scene is read") {
   CHECK(s.physics.solver_iterations == 150);
   CHECK(s.table.texture == TableTexture::checker);
   CHECK(s.light.direction.isApprox(Eigen::Vector3d::UnitZ()));
-  CHECK(s.robot.mode == RobotMode::floating);
+  CHECK(s.robot.mode == SceneRobotMode::floating);
   CHECK(s.robot.start_tcp_m.isApprox(Eigen::Vector3d(0.4, 0.1, 0.3)));
   CHECK(s.gripper.max_force_n == 5.0);
   CHECK(s.stereo_head.backend == "osmesa");

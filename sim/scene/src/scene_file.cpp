@@ -101,6 +101,8 @@ class SceneReader {
     XmlElementReader r(e, problems_);
     t.size_m.x() = r.number("size_x_m", t.size_m.x(), {0.1, 20.0}, "the table top's length along X, m");
     t.size_m.y() = r.number("size_y_m", t.size_m.y(), {0.1, 20.0}, "the table top's width along Y, m");
+    t.centre_m.x() = r.number("centre_x_m", t.centre_m.x(), kWorkspace, "the table top's centre along X, m");
+    t.centre_m.y() = r.number("centre_y_m", t.centre_m.y(), kWorkspace, "the table top's centre along Y, m");
     t.thickness_m = r.number("thickness_m", t.thickness_m, {0.005, 1.0}, "the table top's thickness, m");
     t.friction = r.number("friction", t.friction, {0.0, 10.0}, "friction coefficient of the table top");
     t.grey = r.number("grey", t.grey, kUnit, "albedo of the table top, 0..1");
@@ -124,7 +126,7 @@ class SceneReader {
 
   void read_robot(const XMLElement& e, SceneRobot& robot) {
     XmlElementReader r(e, problems_);
-    robot.mode = r.choice("mode", "arm", {"arm", "floating"}) == "floating" ? RobotMode::floating : RobotMode::arm;
+    robot.mode = r.choice("mode", "arm", {"arm", "floating"}) == "floating" ? SceneRobotMode::floating : SceneRobotMode::arm;
     if (r.has("urdf")) robot.urdf = file_path(r, "urdf", r.text("urdf", ""));
     robot.base_xyz_m = r.vector3("base_xyz_m", robot.base_xyz_m, "position of the arm's base in the world, m");
     robot.base_yaw_rad = r.number("base_yaw_rad", robot.base_yaw_rad, kAngle, "turn of the arm's base about Z, rad");
@@ -133,7 +135,7 @@ class SceneReader {
     if (robot.start_tcp_m.z() <= 0.0)
       problems_.error(r.line(), "<robot> start_tcp_m has z = " + std::to_string(robot.start_tcp_m.z()) +
                                     ": the tool centre point must start above the table top (z > 0)");
-    if (robot.mode == RobotMode::floating && r.has("urdf"))
+    if (robot.mode == SceneRobotMode::floating && r.has("urdf"))
       problems_.error(r.line(), "<robot mode=\"floating\"> has no arm: remove urdf or use mode=\"arm\"");
   }
 
@@ -168,7 +170,8 @@ class SceneReader {
     o.friction = r.optional_number("friction", {0.0, 10.0}, "friction coefficient, overrides the object file's");
     o.mass_kg = r.optional_number("mass_kg", kPositive, "mass, overrides density times volume, kg");
     o.grey = r.number("grey", o.grey, kUnit, "albedo, 0..1");
-    if (std::abs(o.xy_m.x()) > scene.table.size_m.x() / 2 || std::abs(o.xy_m.y()) > scene.table.size_m.y() / 2)
+    const Eigen::Vector2d from_centre = o.xy_m - scene.table.centre_m;
+    if (std::abs(from_centre.x()) > scene.table.size_m.x() / 2 || std::abs(from_centre.y()) > scene.table.size_m.y() / 2)
       problems_.error(r.line(), "<object> at (" + std::to_string(o.xy_m.x()) + ", " + std::to_string(o.xy_m.y()) +
                                     ") m lies off the table top");
     if (!o.name.empty())

@@ -104,7 +104,9 @@ VariedScene vary_scene(const Scene& scene, std::uint64_t seed, const BoundingRad
       const Eigen::Vector2d xy(centre.x() + random.uniform(-v.distractor_area_m.x(), v.distractor_area_m.x()),
                                centre.y() + random.uniform(-v.distractor_area_m.y(), v.distractor_area_m.y()));
       const double yaw = random.uniform(-std::numbers::pi, std::numbers::pi);
-      if (std::abs(xy.x()) + radius > half_table.x() || std::abs(xy.y()) + radius > half_table.y()) continue;
+      const Eigen::Vector2d from_centre = xy - s.table.centre_m;
+      if (std::abs(from_centre.x()) + radius > half_table.x() || std::abs(from_centre.y()) + radius > half_table.y())
+        continue;
       bool clear = true;
       for (const auto& c : placed) clear = clear && (c.centre - xy).norm() >= c.radius + radius + v.distractor_clearance_m;
       if (!clear) continue;

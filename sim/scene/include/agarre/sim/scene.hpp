@@ -22,7 +22,8 @@ struct ScenePhysics {
 enum class TableTexture { none, checker, noise };
 
 struct SceneTable {
-  Eigen::Vector2d size_m{1.4, 1.0};  // top surface, centred on the world origin, at z = 0
+  Eigen::Vector2d size_m{1.4, 1.0};      // top surface, at z = 0
+  Eigen::Vector2d centre_m{0.35, 0.0};   // of the top, in the world (the arm's base is at the origin)
   double thickness_m = 0.04;
   double friction = 0.8;
   double grey = 0.30;  // albedo 0..1
@@ -38,10 +39,10 @@ struct SceneLight {
   double ambient = 0.30;
 };
 
-enum class RobotMode { arm, floating };
+enum class SceneRobotMode { arm, floating };
 
 struct SceneRobot {
-  RobotMode mode = RobotMode::arm;
+  SceneRobotMode mode = SceneRobotMode::arm;
   std::filesystem::path urdf;  // arm mode; empty: the built-in sim/robots arm
   Eigen::Vector3d base_xyz_m{0.0, 0.0, 0.0};
   double base_yaw_rad = 0.0;

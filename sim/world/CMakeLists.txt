@@ -1,0 +1,12 @@
+# The simulated world of a scene (sim_world.hpp): physics, renderer and lock-step clock
+# assembled from a scene file. What the sim plugin's components share.
+agarre_add_algorithm_library(agarre_sim_world ALIAS sim_world
+  SOURCES
+  src/sim_world.cpp
+  src/primitive_meshes.cpp
+  PUBLIC agarre::sim_scene agarre::sim_physics agarre::sim_render agarre::sim_geometry agarre::vision_camera
+         opencv_core
+  PRIVATE agarre::control_calibration opencv_imgproc)
+target_compile_definitions(agarre_sim_world PRIVATE
+  AGARRE_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}/sim"
+  AGARRE_SIM_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/agarre/sim")
