@@ -1,0 +1,25 @@
+# Tests of the physics of the simulation (sim/physics, thesis §1.2.1, §6.6): the URDF reader,
+# the KDL/Bullet Jacobian cross-check, the arm following screws and stopping at its limits, the
+# gripper, scripted grasps with the arm and the floating gripper, and determinism.
+add_executable(agarre_sim_physics_tests
+  main.cpp
+  physics_fixture.cpp
+  robot_description_test.cpp
+  kinematics_test.cpp
+  arm_control_test.cpp
+  gripper_test.cpp
+  scripted_grasp_test.cpp
+  determinism_test.cpp
+)
+target_link_libraries(agarre_sim_physics_tests PRIVATE agarre::sim_physics Catch2::Catch2)
+agarre_set_warnings(agarre_sim_physics_tests)
+catch_discover_tests(agarre_sim_physics_tests TEST_PREFIX "sim physics: ")
+
+# Over the whole object library, when sim/geometry (its object files) is built.
+if(TARGET agarre::sim_geometry AND EXISTS ${AGARRE_SIM_DIR}/objects)
+  add_executable(agarre_sim_physics_library_tests main.cpp physics_fixture.cpp library_grasp_test.cpp)
+  target_link_libraries(agarre_sim_physics_library_tests PRIVATE agarre::sim_physics agarre::sim_geometry Catch2::Catch2)
+  target_compile_definitions(agarre_sim_physics_library_tests PRIVATE AGARRE_SIM_DIR_FOR_TESTS="${AGARRE_SIM_DIR}")
+  agarre_set_warnings(agarre_sim_physics_library_tests)
+  catch_discover_tests(agarre_sim_physics_library_tests TEST_PREFIX "sim physics library: ")
+endif()
