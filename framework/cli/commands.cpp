@@ -333,12 +333,12 @@ int describe_command(const CommonOptions& common, const std::string& what, bool 
   std::string text = markdown ? describe_markdown(*t) : describe_text(*t);
   // A sequencer's machine: its states and events, which the XML binds (docs/task-xml.md#sequencer).
   std::string error;
-  if (const ComponentHandle c = make_instance(*t, error); c && as_sequencer(c.get())) {
-    // The reference calls a port-less type a sensor; its kind is sequencer.
-    const std::string from = markdown ? " — sensor\n" : " (sensor)\n";
-    const std::string to = markdown ? " — sequencer\n" : " (sequencer)\n";
-    if (const auto at = text.find(from); at != std::string::npos) text.replace(at, from.size(), to);
-    text += (markdown ? "\n```\n" : "\n") + describe_sequencer_text(*as_sequencer(c.get())) + (markdown ? "```\n" : "");
+  // (describe_markdown shows a sequencer's states and events itself.)
+  if (const ComponentHandle c = make_instance(*t, error); !markdown && c && as_sequencer(c.get())) {
+    // The text reference calls a port-less type a sensor; its kind is sequencer.
+    const std::string from = " (sensor)\n";
+    if (const auto at = text.find(from); at != std::string::npos) text.replace(at, from.size(), " (sequencer)\n");
+    text += "\n" + describe_sequencer_text(*as_sequencer(c.get()));
   }
   return write_out(out_file, text);
 }

@@ -1,5 +1,8 @@
 #include "agarre/host/reference.hpp"
 
+#include "agarre/host/sequencer.hpp"
+#include "agarre/host/sequencing.hpp"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -75,8 +78,23 @@ std::string describe_text(const ComponentType& t) {
 
 std::string describe_markdown(const ComponentType& t) {
   std::ostringstream os;
-  os << "### `" << t.type_name << "` — " << to_string(t.manifest.kind()) << "\n\n" << t.summary << "\n\n";
-  os << "```\n" << port_diagram(t.type_name, t.manifest) << "```\n\n";
+  // A sequencer has no ports (the reference would call it a sensor): its machine is what a task
+  // binds, so its states and events are shown instead of a port diagram.
+  std::string error;
+  const ComponentHandle instance = make_instance(t, error);
+  if (const Sequencer* seq = instance ? as_sequencer(instance.get()) : nullptr) {
+    os << "### `" << t.type_name << "` — sequencer\n\n" << t.summary << "\n\n";
+    os << "| state | outcome | description |\n|---|---|---|\n";
+    for (const auto& st : seq->states())
+      os << "| `" << st.name << "` | " << (st.terminal() ? std::string(to_string(st.outcome)) : std::string("running"))
+         << " | " << st.doc << " |\n";
+    os << "\n| event | description |\n|---|---|\n";
+    for (const auto& ev : seq->events()) os << "| `" << ev.name << "` | " << ev.doc << " |\n";
+    os << "\n";
+  } else {
+    os << "### `" << t.type_name << "` — " << to_string(t.manifest.kind()) << "\n\n" << t.summary << "\n\n";
+  }
+  if (!instance || !as_sequencer(instance.get())) os << "```\n" << port_diagram(t.type_name, t.manifest) << "```\n\n";
   if (!t.manifest.inputs.empty()) {
     os << "| input | type | required | description |\n|---|---|---|---|\n";
     for (const auto& i : t.manifest.inputs)
@@ -194,6 +212,22 @@ std::string task_schema_xsd(const PluginHost& host) {
     <xs:attribute name="to" type="Endpoint" use="required"/>
     <xs:attribute name="delay" type="xs:nonNegativeInteger"/>
   </xs:complexType>
+  <xs:complexType name="Sequencer">
+    <xs:choice minOccurs="0" maxOccurs="unbounded">
+      <xs:element name="param" type="Param"/>
+      <xs:element name="state"><xs:complexType>
+        <xs:attribute name="name" type="Id" use="required"/>
+        <xs:attribute name="behaviors" type="xs:string"/>
+        <xs:attribute name="timeout_s" type="xs:double"/>
+      </xs:complexType></xs:element>
+      <xs:element name="event"><xs:complexType>
+        <xs:attribute name="name" type="Id" use="required"/>
+        <xs:attribute name="signal" type="xs:string" use="required"/>
+      </xs:complexType></xs:element>
+    </xs:choice>
+    <xs:attribute name="name" type="Id"/>
+    <xs:attribute name="type" type="ComponentType" use="required"/>
+  </xs:complexType>
   <xs:group name="GraphElements">
     <xs:choice>
       <xs:element name="component" type="Component"/>
@@ -223,6 +257,7 @@ std::string task_schema_xsd(const PluginHost& host) {
             <xs:enumeration value="continue"/><xs:enumeration value="stop"/>
           </xs:restriction></xs:simpleType></xs:attribute>
         </xs:complexType></xs:element>
+        <xs:element name="sequencer" type="Sequencer"/>
         <xs:group ref="GraphElements"/>
       </xs:choice>
       <xs:attribute name="name" type="xs:string"/>
