@@ -10,6 +10,9 @@ packages=(
   # framework and plugins
   libboost-dev libtinyxml2-dev libspdlog-dev libcli11-dev nlohmann-json3-dev libopencv-dev
   libeigen3-dev
+  # the simulation (sim/): Bullet physics, URDF and kinematics, offscreen OpenGL (EGL, OSMesa)
+  libbullet-dev liburdfdom-dev liborocos-kdl-dev
+  libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6
   # tests and benchmarks
   catch2 libbenchmark-dev libxml2-utils
   # the control law's peer test and benchmark against ViSP 3.5 (optional: skipped when absent)

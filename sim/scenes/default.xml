@@ -3,7 +3,7 @@
      floppy disk with its shutter hole on the table in front of it, the gripper 35 cm above the
      table pointing down, the simulated stereo head of docs/calibration.md. -->
 <scene version="1" name="default grasp scene" seed="7">
-  <physics time_step_s="0.004" solver_iterations="120"/>
+  <physics time_step_s="0.004" solver_iterations="150"/>
   <table size_x_m="1.4" size_y_m="1.0" centre_x_m="0.35" centre_y_m="0" friction="0.8" grey="0.3"
          texture="noise" texture_contrast="0.25" texture_scale_m="0.03"/>
   <light direction="-0.3 0.2 1" intensity="0.75" ambient="0.3"/>

@@ -32,7 +32,7 @@ TEST_CASE("a minimal scene takes the documented defaults") {
   REQUIRE(load.ok());
   const Scene& s = *load.scene;
   CHECK(s.seed == 1);
-  CHECK(s.physics.time_step_s == Approx(1.0 / 240.0));
+  CHECK(s.physics.time_step_s == Approx(0.004));
   CHECK(s.robot.mode == SceneRobotMode::arm);
   REQUIRE(s.objects.size() == 1);
   CHECK(s.objects[0].file == (kData / "some_object.xml").lexically_normal());

@@ -14,8 +14,8 @@
 namespace agarre::sim {
 
 struct ScenePhysics {
-  double time_step_s = 1.0 / 240.0;
-  int solver_iterations = 120;
+  double time_step_s = 0.004;  // 250 Hz: 10 steps per 25 Hz camera cycle (docs/sim.md)
+  int solver_iterations = 150;
   double gravity_mps2 = 9.81;
 };
 
