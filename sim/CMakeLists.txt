@@ -6,6 +6,11 @@
 #   scene/       the scene file (XML) and its random variation
 #   components/  the sim plugin (agarre_sim): world, stereo head, arm, gripper, contacts, ground truth
 #   objects/     the object library; robots/ the arm's URDF; scenes/ scene files
+# The simulated stereo head's calibration comes from the control package (calibration_choice.hpp).
+if(NOT TARGET agarre::control_calibration)
+  message(STATUS "The control package is not built: the simulation (sim/) is not built")
+  return()
+endif()
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(AGARRE_SIM_ALL_PARTS "geometry;render;physics;scene;world;components;tools" CACHE INTERNAL "The parts of sim/")

@@ -38,7 +38,7 @@ foreach(dir ${test_dirs})
   if(dir MATCHES "^control_" AND NOT (AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION))
     continue()
   endif()
-  if(dir MATCHES "^sim_" AND NOT (AGARRE_WITH_SIM AND AGARRE_WITH_VISION))
+  if(dir MATCHES "^sim_" AND NOT (AGARRE_WITH_SIM AND AGARRE_WITH_VISION AND TARGET agarre::control_calibration))
     continue()
   endif()
   # tests/sim_<part> needs sim/<part>; the integration tests (sim_world, ...) need every part.
