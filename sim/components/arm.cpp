@@ -85,7 +85,8 @@ class Arm final : public SimComponent {
   Input<std::vector<double>>& velocity_ = declare_input<std::vector<double>>(
       "velocity",
       "Velocity screw of the end effector in its own frame: [vx vy vz wx wy wz] or [vx vy vz wz] (m/s, rad/s), "
-      "as control.visual_servo writes it; absent: stand still",
+      "as control.visual_servo writes it; 4 values, or 6 with wx = wy = 0, hold the approach axis (4 d.o.f.); "
+      "absent: stand still",
       Presence::optional);
   Output<std::vector<double>>& tcp_pose_ =
       declare_output<std::vector<double>>("tcp_pose", "Pose of the end effector (tool centre point) in the world [x y z qx qy qz qw]");

@@ -22,7 +22,7 @@ class Gripper final : public SimComponent {
     const double force = force_in_.get() ? *force_in_.get() : force_n_;
     std::string status;
     if (const std::string* command = command_.get()) {
-      if (*command != last_command_ || (width_in_.get() && *width_in_.get() != last_width_)) {
+      if (*command != last_command_ || force != last_force_ || (width_in_.get() && *width_in_.get() != last_width_)) {
         if (*command == "open") {
           w->open_gripper(force);
         } else if (*command == "close") {
@@ -35,6 +35,7 @@ class Gripper final : public SimComponent {
         }
         last_command_ = *command;
         last_width_ = width_in_.get() ? *width_in_.get() : -1.0;
+        last_force_ = force;
       }
     }
     const GripperState g = w->gripper_state();
@@ -61,6 +62,7 @@ class Gripper final : public SimComponent {
   double force_n_ = 6.0;
   std::string last_command_;
   double last_width_ = -1.0;
+  double last_force_ = -1.0;
 };
 
 }  // namespace agarre::sim

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The default grasp scene (docs/sim.md): the 6-d.o.f. arm standing at the world origin, a
-     floppy disk with its shutter hole on the table in front of it, the gripper 35 cm above the
+     toy fish (with a hole for its eye) on the table in front of it, the gripper 35 cm above the
      table pointing down, the simulated stereo head of docs/calibration.md. -->
 <scene version="1" name="default grasp scene" seed="7">
   <physics time_step_s="0.004" solver_iterations="150"/>
@@ -10,5 +10,5 @@
   <robot mode="arm" start_tcp_m="0.45 0 0.30" start_yaw_rad="0"/>
   <gripper start_opening_m="0.09" max_force_n="6" finger_friction="1.0"/>
   <stereo_head backend="auto" render_threads="2" noise_sigma="1" blur_sigma_px="0" exposure="1"/>
-  <object file="../objects/floppy_disk.xml" x_m="0.45" y_m="0.05" yaw_rad="0.3" grey="0.85"/>
+  <object file="../objects/toy_fish.xml" x_m="0.45" y_m="0.05" yaw_rad="0.3" grey="0.85"/>
 </scene>

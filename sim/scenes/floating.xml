@@ -7,5 +7,5 @@
   <robot mode="floating" start_tcp_m="0.45 0 0.30"/>
   <gripper start_opening_m="0.09" max_force_n="6"/>
   <stereo_head noise_sigma="1"/>
-  <object file="../objects/floppy_disk.xml" x_m="0.45" y_m="0.05" yaw_rad="0.3"/>
+  <object file="../objects/toy_fish.xml" x_m="0.45" y_m="0.05" yaw_rad="0.3"/>
 </scene>

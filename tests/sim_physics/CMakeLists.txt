@@ -15,11 +15,5 @@ target_link_libraries(agarre_sim_physics_tests PRIVATE agarre::sim_physics Catch
 agarre_set_warnings(agarre_sim_physics_tests)
 catch_discover_tests(agarre_sim_physics_tests TEST_PREFIX "sim physics: ")
 
-# Over the whole object library, when sim/geometry (its object files) is built.
-if(TARGET agarre::sim_geometry AND EXISTS ${AGARRE_SIM_DIR}/objects)
-  add_executable(agarre_sim_physics_library_tests main.cpp physics_fixture.cpp library_grasp_test.cpp)
-  target_link_libraries(agarre_sim_physics_library_tests PRIVATE agarre::sim_physics agarre::sim_geometry Catch2::Catch2)
-  target_compile_definitions(agarre_sim_physics_library_tests PRIVATE AGARRE_SIM_DIR_FOR_TESTS="${AGARRE_SIM_DIR}")
-  agarre_set_warnings(agarre_sim_physics_library_tests)
-  catch_discover_tests(agarre_sim_physics_library_tests TEST_PREFIX "sim physics library: ")
-endif()
+# The scripted grasp over the whole object library is in tests/sim_library_grasp (it takes its
+# grasp points from the grasp package's search).

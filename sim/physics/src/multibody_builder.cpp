@@ -145,6 +145,7 @@ bool build_multibody(const RobotDescription& robot, int root_link, bool fixed_ba
     auto collider = std::make_unique<btMultiBodyLinkCollider>(mb, b);
     collider->setCollisionShape(compound.get());
     collider->setFriction(options.friction);
+    collider->setSpinningFriction(options.spinning_friction);
     collider->setUserIndex(3);  // BodyKind kRobot
     collider->setUserIndex2(b);
     if (options.friction_anchors)

@@ -33,6 +33,7 @@ struct BuiltMultiBody {
 struct MultiBodyOptions {
   double margin_m = 0.0005;
   double friction = 1.0;
+  double spinning_friction = 0.0;
   bool friction_anchors = true;
 };
 

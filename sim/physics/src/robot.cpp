@@ -62,6 +62,7 @@ bool PhysicsWorld::Impl::load_robot(const RobotSpec& spec, std::string* error) {
   MultiBodyOptions options;
   options.margin_m = settings.collision_margin_m;
   options.friction = settings.finger_friction;
+  options.spinning_friction = settings.finger_spinning_friction;
   options.friction_anchors = settings.friction_anchors;
 
   Eigen::VectorXd q;

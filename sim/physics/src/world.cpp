@@ -153,6 +153,7 @@ int PhysicsWorld::add_object(const RigidObjectSpec& spec, std::string* error) {
   info.m_startWorldTransform = to_bullet(spec.pose * object_T_com);
   info.m_friction = spec.friction;
   info.m_rollingFriction = spec.rolling_friction;
+  info.m_spinningFriction = spec.spinning_friction;
   info.m_restitution = spec.restitution;
   info.m_linearDamping = 0.0;
   info.m_angularDamping = 0.0;

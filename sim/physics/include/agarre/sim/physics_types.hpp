@@ -20,6 +20,7 @@ struct PhysicsSettings {
   Eigen::Vector2d table_centre_m = Eigen::Vector2d(0.35, 0.0);
   double table_friction = 0.6;
   double finger_friction = 1.0;
+  double finger_spinning_friction = 0.2;  // torsional; times the object's (0.05): 1 cm, about a pad's contact radius
   double collision_margin_m = 0.0005;  // hulls, table and robot shapes
   bool friction_anchors = true;        // CF_HAS_FRICTION_ANCHOR on objects and fingers
   bool sat_convex = true;              // dispatchInfo.m_enableSatConvex

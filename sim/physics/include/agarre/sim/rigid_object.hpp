@@ -23,6 +23,10 @@ struct RigidObjectSpec {
   Eigen::Matrix3d inertia_about_com_kg_m2 = Eigen::Matrix3d::Zero();  // object axes; symmetric positive definite
   double friction = 0.8;          // Bullet multiplies the two bodies' coefficients
   double rolling_friction = 0.0;  // m (Bullet's rolling resistance)
+  // Torsional friction about the contact normal (Bullet multiplies the two bodies' values): with
+  // the fingers' it resists the object turning about the grasp line where the pads touch it
+  // along lines or at points (ribbed or curved outlines), docs/sim.md.
+  double spinning_friction = 0.05;
   double restitution = 0.0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
