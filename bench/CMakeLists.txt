@@ -40,6 +40,11 @@ if(AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION)
   add_subdirectory(control)
 endif()
 
+# The simulation's benchmarks (issue 7: geometry, rendering, physics, the world's real-time factor).
+if(TARGET agarre::sim_world)
+  add_subdirectory(sim)
+endif()
+
 # Hot swap (issue 9): set/swap/reload latency and a 25 Hz timeline with swaps.
 agarre_add_benchmark(agarre_bench_hot_swap hot_swap_bench.cpp)
 target_link_libraries(agarre_bench_hot_swap PRIVATE spdlog::spdlog)  # to quieten the per-swap log lines
