@@ -18,3 +18,7 @@ endif()
 if(AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION)
   add_subdirectory(control)
 endif()
+# The mission package (issue 8: pre-position, final close, lift and verify, the safety guard) builds on the control and grasp packages.
+if(AGARRE_WITH_CONTROL AND AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
+  add_subdirectory(mission)
+endif()

@@ -19,6 +19,16 @@ if(AGARRE_WITH_VISION)
   target_compile_definitions(agarre_test_support PRIVATE AGARRE_TEST_KEEP_VIDEOIO)
 endif()
 
+# Tests that render with Mesa (llvmpipe through EGL or OSMesa): in sanitizer builds Mesa leaves
+# allocations at exit inside driver modules it has already unloaded, which LeakSanitizer reports
+# as "<unknown module>" and no suppression can name. Those tests run with leak detection off
+# (AddressSanitizer and UBSan stay on); every other test keeps it.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  set(AGARRE_GL_TEST_PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+else()
+  set(AGARRE_GL_TEST_PROPERTIES "")
+endif()
+
 set(AGARRE_MPEG7_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/mpeg7-dev"
     CACHE PATH "Folder of the MPEG-7 CE-Shape-1 silhouettes (PNG) used by the vision tests")
 

@@ -15,7 +15,7 @@ target_link_libraries(agarre_sim_component_tests PRIVATE agarre_test_support ope
 target_compile_definitions(agarre_sim_component_tests PRIVATE AGARRE_SIM_DIR_FOR_TESTS="${AGARRE_SIM_DIR}")
 agarre_set_warnings(agarre_sim_component_tests)
 add_dependencies(agarre_sim_component_tests agarre_sim agarre_core)
-catch_discover_tests(agarre_sim_component_tests TEST_PREFIX "sim components: ")
+catch_discover_tests(agarre_sim_component_tests TEST_PREFIX "sim components: " PROPERTIES ${AGARRE_GL_TEST_PROPERTIES})
 
 # The contract kit runs each component type alone in a one-component task. The components other
 # than sim.world find their world at start(), and two sim.world instances cannot share the
@@ -34,4 +34,4 @@ add_test(NAME "contract: agarre_sim"
   COMMAND agarre_contract --library $<TARGET_FILE:agarre_sim>
           --set sim.world.scene=${AGARRE_SIM_DIR}/scenes/floating.xml --set sim.world.render=false
           ${sim_contract_skip})
-set_tests_properties("contract: agarre_sim" PROPERTIES LABELS contract)
+set_tests_properties("contract: agarre_sim" PROPERTIES LABELS contract ${AGARRE_GL_TEST_PROPERTIES})

@@ -15,4 +15,4 @@ target_link_libraries(agarre_sim_render_tests PRIVATE agarre::sim_render Catch2:
 target_compile_definitions(agarre_sim_render_tests PRIVATE
   SIM_RENDER_STEREO_HEAD="${AGARRE_SIM_STEREO_HEAD_CALIBRATION}")
 agarre_set_warnings(agarre_sim_render_tests)
-catch_discover_tests(agarre_sim_render_tests TEST_PREFIX "sim render: ")
+catch_discover_tests(agarre_sim_render_tests TEST_PREFIX "sim render: " PROPERTIES ${AGARRE_GL_TEST_PROPERTIES})

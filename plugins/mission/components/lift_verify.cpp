@@ -1,0 +1,83 @@
+// mission.lift_verify: the control task after the grasp (thesis §6.3.1, left out there; issue 8):
+// lift the object by lift_m, hold it still for hold_s, and check with the finger contacts that it
+// stays between the fingers the whole time.
+//
+//   tcp_pose --->+----------------------+--> velocity  [vx vy vz wx wy wz] (e frame)
+//   holding  --->| mission.lift_verify  |--> status
+//   touched  --->+----------------------+
+// Signals: verified (held through the lift and the hold), slipped (the contacts lost the object
+// for more than max_lost_cycles cycles in a row).
+#include "mission_component.hpp"
+
+namespace agarre::mission {
+namespace {
+
+class LiftVerify final : public Component {
+ public:
+  LiftVerify() {
+    declare_parameter("lift_m", lift_m_, 0.10, "How far to lift, along world +Z").range(0.0, 1.0).units("m");
+    declare_parameter("max_linear_m_s", gains_.max_linear_m_s, 0.05, "Speed limit of the lift").range(0.001, 1.0).units("m/s");
+    declare_parameter("hold_s", hold_s_, 2.0, "How long to hold the object still after the lift").range(0.0, 600.0).units("s");
+    declare_parameter("max_lost_cycles", max_lost_cycles_, 2, "Cycles in a row without holding that count as a slip").range(0, 1000);
+  }
+
+  void step(const StepContext& ctx) override {
+    const std::vector<double>* pose_in = tcp_pose_.get();
+    const auto pose = pose_in ? pose_from_vector(*pose_in) : std::nullopt;
+    if (!pose) {
+      status_.write() = "no_pose: the tcp_pose input is absent or not a pose [x y z qx qy qz qw]";
+      return;
+    }
+    if (visit_.begin(ctx.cycle())) {
+      goal_ = *pose;
+      goal_.translation().z() += lift_m_;
+      lifted_at_s_.reset();
+      lost_ = 0;
+      finished_ = false;
+    }
+    const bool holding = holding_.get() && *holding_.get();
+    const std::string what = touched_.get() && !touched_.get()->empty() ? "'" + *touched_.get() + "'" : "the object";
+    velocity_.write() = to_vector(screw_towards(*pose, goal_, gains_));
+    if (finished_) {
+      status_.write() = "verified: " + what + " held";
+      return;
+    }
+    lost_ = holding ? 0 : lost_ + 1;
+    if (lost_ > max_lost_cycles_) {
+      ctx.raise("slipped", what + " left the fingers " + (lifted_at_s_ ? "while held up" : "during the lift"));
+      finished_ = true;
+      status_.write() = "slipped: the contacts lost " + what;
+      return;
+    }
+    if (!lifted_at_s_ && reached(*pose, goal_, 0.002, 0.02)) lifted_at_s_ = ctx.time_s();
+    if (lifted_at_s_ && ctx.time_s() - *lifted_at_s_ >= hold_s_) {
+      ctx.raise("verified", what + " lifted " + millimetres(lift_m_) + " and held for " + std::to_string(hold_s_) + " s");
+      finished_ = true;
+    }
+    status_.write() = std::string(lifted_at_s_ ? "holding: " : "lifting: ") + what + (holding ? " between the fingers" : " not felt");
+  }
+
+ private:
+  Input<std::vector<double>>& tcp_pose_ =
+      declare_input<std::vector<double>>("tcp_pose", "The tool pose [x y z qx qy qz qw] in the world");
+  Input<bool>& holding_ = declare_input<bool>("holding", "Both fingers press the object (sim.finger_contacts)", Presence::optional);
+  Input<std::string>& touched_ = declare_input<std::string>("touched", "Name of the object held, for the messages", Presence::optional);
+  Output<std::vector<double>>& velocity_ =
+      declare_output<std::vector<double>>("velocity", "The tcp screw [vx vy vz wx wy wz] in the end-effector frame");
+  Output<std::string>& status_ = declare_output<std::string>("status", "lifting, holding, verified or slipped, then ': ' and a sentence");
+
+  double lift_m_, hold_s_;
+  int max_lost_cycles_;
+  MotionGains gains_;
+  VisitTracker visit_;
+  Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
+  std::optional<double> lifted_at_s_;
+  int lost_ = 0;
+  bool finished_ = false;
+};
+
+}  // namespace
+}  // namespace agarre::mission
+
+AGARRE_COMPONENT(agarre::mission::LiftVerify, "mission.lift_verify",
+                 "Lifts the grasped object, holds it and checks with the finger contacts that it stays between the fingers.")

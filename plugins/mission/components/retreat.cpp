@@ -1,0 +1,71 @@
+// mission.retreat: the recovery motions of the mission (issue 8): back off and look again
+// (re_acquire, re_position), reopen, retreat before a retry, and the safe stop (zero velocity,
+// gripper open). On each visit: the gripper command, a rise of rise_m along world +Z (capped at
+// max_height_m), then, once there and wait_s after the visit began, the signal `finished` (not
+// `done`: that one ends the whole run).
+//
+//   tcp_pose --->+-----------------+--> velocity  [vx vy vz wx wy wz] (e frame; zero when rise_m = 0)
+//                | mission.retreat |--> gripper   the gripper command ('open' by default)
+//                +-----------------+--> status
+#include "mission_component.hpp"
+
+namespace agarre::mission {
+namespace {
+
+class Retreat final : public Component {
+ public:
+  Retreat() {
+    declare_parameter("rise_m", rise_m_, 0.06, "How far to rise along world +Z; 0: stay still").range(0.0, 1.0).units("m");
+    declare_parameter("max_height_m", max_height_m_, 0.32, "The rise stops at this tcp height (world z)").range(0.0, 5.0).units("m");
+    declare_parameter("max_linear_m_s", gains_.max_linear_m_s, 0.05, "Speed limit").range(0.001, 1.0).units("m/s");
+    declare_parameter("gripper", gripper_command_, std::string("open"), "Gripper command while retreating; none: no command")
+        .one_of({"open", "close", "hold", "none"});
+    declare_parameter("wait_s", wait_s_, 0.5, "Shortest time in the state before 'finished' (the gripper moves)").range(0.0, 60.0).units("s");
+  }
+
+  void step(const StepContext& ctx) override {
+    if (gripper_command_ != "none") gripper_.write() = gripper_command_;
+    const std::vector<double>* pose_in = tcp_pose_.get();
+    const auto pose = pose_in ? pose_from_vector(*pose_in) : std::nullopt;
+    if (!pose) {
+      velocity_.write() = to_vector(Screw::Zero());
+      status_.write() = "no_pose: holding still";
+      return;
+    }
+    if (visit_.begin(ctx.cycle())) {
+      goal_ = *pose;
+      goal_.translation().z() = std::max(pose->translation().z(), std::min(pose->translation().z() + rise_m_, max_height_m_));
+      started_s_ = ctx.time_s();
+      done_ = false;
+    }
+    const bool there = reached(*pose, goal_, 0.003, 0.05);
+    velocity_.write() = to_vector(rise_m_ > 0.0 && !there ? screw_towards(*pose, goal_, gains_) : Screw::Zero());
+    if (there && ctx.time_s() - started_s_ >= wait_s_ && !done_) {
+      ctx.raise("finished", "tcp at " + millimetres(goal_.translation().z()) + ", gripper " + gripper_command_);
+      done_ = true;
+    }
+    status_.write() = std::string(done_ ? "done" : there ? "waiting" : "rising") + ": to " + millimetres(goal_.translation().z());
+  }
+
+ private:
+  Input<std::vector<double>>& tcp_pose_ =
+      declare_input<std::vector<double>>("tcp_pose", "The tool pose [x y z qx qy qz qw] in the world", Presence::optional);
+  Output<std::vector<double>>& velocity_ =
+      declare_output<std::vector<double>>("velocity", "The tcp screw [vx vy vz wx wy wz] in the end-effector frame");
+  Output<std::string>& gripper_ = declare_output<std::string>("gripper", "The gripper command");
+  Output<std::string>& status_ = declare_output<std::string>("status", "rising, waiting or done, then ': ' and the goal height");
+
+  double rise_m_, max_height_m_, wait_s_;
+  std::string gripper_command_;
+  MotionGains gains_;
+  VisitTracker visit_;
+  Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();
+  double started_s_ = 0.0;
+  bool done_ = false;
+};
+
+}  // namespace
+}  // namespace agarre::mission
+
+AGARRE_COMPONENT(agarre::mission::Retreat, "mission.retreat",
+                 "Recovery motion: a gripper command and a rise, then 'finished' (back off, reopen, retreat, safe stop).")

@@ -1,0 +1,30 @@
+// The safety guard of the mission (issue 8, thesis §7.3 "concurrent behaviors"): a command that
+// would take the tool out of its workspace box, or push a finger into the table, loses the
+// offending part. Plain C++ and Eigen, no framework.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+
+#include "agarre/mission/tcp_motion.hpp"
+
+namespace agarre::mission {
+
+struct Workspace {
+  Eigen::Vector3d min_m{0.25, -0.30, 0.002};  // world frame; min z: the tcp above the table
+  Eigen::Vector3d max_m{0.75, 0.30, 0.45};
+};
+
+struct GuardResult {
+  Screw command = Screw::Zero();  // in e, what may be sent
+  bool outside = false;           // the tcp is outside the box
+  bool clipped = false;           // part of the command was removed
+  std::string reason;             // which bound, which axis; empty when nothing was done
+};
+
+// `command`, `pose`: the screw in e and world_T_e. `table_contact`: a finger touches the table
+// (downward motion removed). Rotations are never removed: they do not move the tcp.
+GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact);
+
+}  // namespace agarre::mission

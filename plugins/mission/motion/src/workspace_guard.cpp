@@ -1,0 +1,33 @@
+#include "agarre/mission/workspace_guard.hpp"
+
+namespace agarre::mission {
+
+GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact) {
+  GuardResult out;
+  out.command = command;
+  const Eigen::Matrix3d& r = pose.linear();
+  Eigen::Vector3d v_world = r * command.head<3>();
+  const Eigen::Vector3d p = pose.translation();
+  static constexpr const char* kAxis[] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    const bool below = p[i] < box.min_m[i], above = p[i] > box.max_m[i];
+    out.outside = out.outside || below || above;
+    // Moving back in is allowed; moving further out is not.
+    if ((below && v_world[i] < 0.0) || (above && v_world[i] > 0.0)) {
+      v_world[i] = 0.0;
+      out.clipped = true;
+      out.reason += std::string(out.reason.empty() ? "" : "; ") + "tcp " + kAxis[i] + " = " + std::to_string(p[i]) +
+                    " m is " + (below ? "below " : "above ") + std::to_string(below ? box.min_m[i] : box.max_m[i]) +
+                    " m";
+    }
+  }
+  if (table_contact && v_world.z() < 0.0) {
+    v_world.z() = 0.0;
+    out.clipped = true;
+    out.reason += std::string(out.reason.empty() ? "" : "; ") + "a finger touches the table";
+  }
+  out.command.head<3>() = r.transpose() * v_world;
+  return out;
+}
+
+}  // namespace agarre::mission

@@ -1,0 +1,117 @@
+<?xml version="1.0"?>
+<!-- The default grasp mission (issue 8; thesis §3.2 figures 3.5-3.6, §6.3.1, §7.3): the arm of
+     sim/scenes/default.xml grasps the scene's object (the first one) from rendered stereo images
+     and lifts it by 10 cm.
+     pre-position -> grasp approach -> final close -> lift and verify -> succeeded, with the
+     recoveries of sequencing.grasp_mission (re-acquire, re-position, reopen-retreat-retry, safe
+     stop). The behaviors are behaviors/grasp_mission.xml; this file adds the simulated robot,
+     binds the sequencer's states and events, and logs.
+       agarre run tasks/grasp_mission.xml
+     Leaves out/mission/series.csv (tcp, errors, velocity screw, object pose, contacts, states)
+     and out/mission/mission.avi (the annotated stereo views).
+     The grasp is tracked with the B-spline translation (translation="bspline" below): with the
+     moments the tracked grasp points wander by about 10 px along the object here and the law
+     never settles (docs in /work/notes/report_mission.md).
+     Variants, XML only: grasp_mission_floating.xml (the floating gripper), grasp_mission_moments.xml,
+     grasp_mission_homography_6dof.xml, grasp_mission_otsu.xml. -->
+<task name="grasp_mission" doc="Grasps the scene's object with the simulated arm from rendered stereo images and lifts it.">
+  <clock mode="lockstep" period="0.04" source="sim"/>
+  <run cycles="3000"/>
+
+  <component id="sim" type="sim.world">
+    <param name="scene" value="sim/scenes/default.xml"/>
+  </component>
+  <component id="head" type="sim.stereo_head"/>
+  <component id="arm" type="sim.arm"/>
+  <component id="gripper" type="sim.gripper"/>
+  <component id="contacts" type="sim.finger_contacts"/>
+  <component id="truth" type="sim.ground_truth"/>
+
+  <behavior id="left_perception" file="../behaviors/primary_perception.xml">
+    <param name="polarity" value="light_objects"/>
+    <param name="exclude_touching_border" value="true"/>
+    <param name="min_object_area" value="400"/>
+  </behavior>
+  <behavior id="right_perception" file="../behaviors/primary_perception.xml">
+    <param name="polarity" value="light_objects"/>
+    <param name="exclude_touching_border" value="true"/>
+    <param name="min_object_area" value="400"/>
+  </behavior>
+  <connect from="head.left" to="left_perception.image"/>
+  <connect from="head.right" to="right_perception.image"/>
+  <behavior id="mission" file="../behaviors/grasp_mission.xml">
+    <param name="translation" value="bspline"/>
+  </behavior>
+  <connect from="left_perception.object" to="mission.left_object"/>
+  <connect from="right_perception.object" to="mission.right_object"/>
+  <connect from="arm.tcp_pose" to="mission.tcp_pose" delay="1"/>
+  <connect from="arm.tcp_pose" to="mission.view_pose" delay="1"/>
+  <connect from="contacts.holding" to="mission.holding"/>
+  <connect from="contacts.table_contact" to="mission.table_contact"/>
+  <connect from="contacts.touched" to="mission.touched"/>
+  <connect from="gripper.width_m" to="mission.width_m" delay="1"/>
+  <connect from="mission.velocity" to="arm.velocity"/>
+  <connect from="mission.gripper" to="gripper.command"/>
+  <connect from="mission.gripper_width_m" to="gripper.width_m"/>
+
+  <sequencer name="sequencer" type="sequencing.grasp_mission">
+    <param name="max_retries" value="2"/>
+    <state name="pre_position" behaviors="mission/pre left_perception right_perception" timeout_s="40"/>
+    <state name="grasp_approach" behaviors="mission/approach left_perception right_perception" timeout_s="40"/>
+    <state name="final_close" behaviors="mission/close" timeout_s="25"/>
+    <state name="lift_verify" behaviors="mission/lift" timeout_s="15"/>
+    <state name="re_acquire" behaviors="mission/backoff" timeout_s="10"/>
+    <state name="re_position" behaviors="mission/backoff" timeout_s="10"/>
+    <state name="reopen" behaviors="mission/reopen" timeout_s="5"/>
+    <state name="retreat" behaviors="mission/retreat" timeout_s="10"/>
+    <state name="safe_stop" behaviors="mission/halt"/>
+    <event name="positioned" signal="mission/pre:positioned"/>
+    <event name="converged" signal="mission/approach/law:converged"/>
+    <event name="lost" signal="mission/approach/law:lost mission/guard:left_view"/>
+    <event name="infeasible" signal="mission/approach/law:infeasible"/>
+    <event name="grasped" signal="mission/close:grasped"/>
+    <event name="contact_lost" signal="mission/close:missed"/>
+    <event name="slipped" signal="mission/lift:slipped"/>
+    <event name="verified" signal="mission/lift:verified"/>
+    <event name="backed_off" signal="mission/backoff:finished"/>
+    <event name="repositioned" signal="mission/backoff:finished"/>
+    <event name="opened" signal="mission/reopen:finished"/>
+    <event name="retreated" signal="mission/retreat:finished"/>
+    <event name="stopped" signal="mission/halt:finished"/>
+    <event name="fault" signal="mission/guard:outside_workspace"/>
+  </sequencer>
+
+  <component id="series" type="mission.csv_log">
+    <param name="file" value="out/mission/series.csv"/>
+    <param name="names" value="tcp error velocity object left_force right_force max_error_px width law phase"/>
+    <param name="sizes" value="7 8 6 7"/>
+  </component>
+  <connect from="arm.tcp_pose" to="series.v0"/>
+  <connect from="mission.error" to="series.v1"/>
+  <connect from="mission.velocity" to="series.v2"/>
+  <connect from="truth.object_pose" to="series.v3"/>
+  <connect from="contacts.left_force_n" to="series.s0"/>
+  <connect from="contacts.right_force_n" to="series.s1"/>
+  <connect from="mission.max_error_px" to="series.s2"/>
+  <connect from="gripper.width_m" to="series.s3"/>
+  <connect from="mission.law_status" to="series.t0"/>
+  <connect from="mission.close_status" to="series.t1"/>
+
+  <component id="left_view" type="grasp.annotate"/>
+  <component id="right_view" type="grasp.annotate"/>
+  <connect from="head.left" to="left_view.image"/>
+  <connect from="mission.left_grasp" to="left_view.grasp"/>
+  <connect from="mission.tracking_status" to="left_view.status"/>
+  <connect from="head.right" to="right_view.image"/>
+  <connect from="mission.right_grasp" to="right_view.grasp"/>
+  <connect from="mission.law_status" to="right_view.status"/>
+  <component id="stereo_view" type="vision.side_by_side"/>
+  <connect from="left_view.image" to="stereo_view.left"/>
+  <connect from="right_view.image" to="stereo_view.right"/>
+  <component id="video" type="vision.frame_writer">
+    <param name="video" value="out/mission/mission.avi"/>
+    <param name="fps" value="25"/>
+    <param name="window" value="off"/>
+  </component>
+  <connect from="stereo_view.image" to="video.image"/>
+</task>

@@ -1,0 +1,22 @@
+# Tests of the mission package (issue 8): its motion library, its components through the
+# contract kit, and short missions in the simulator (floating gripper; the arm) checked with the
+# ground truth. Built when the mission plugin is.
+if(NOT TARGET agarre_mission)
+  return()
+endif()
+
+add_executable(agarre_mission_tests motion_test.cpp)
+target_link_libraries(agarre_mission_tests PRIVATE agarre_test_support agarre::mission_motion Catch2::Catch2)
+agarre_set_warnings(agarre_mission_tests)
+catch_discover_tests(agarre_mission_tests TEST_PREFIX "mission: ")
+
+# Whole missions through the agarre command (about 15 to 30 s each: rendering and the approach).
+add_executable(agarre_mission_run_tests mission_run_test.cpp)
+target_link_libraries(agarre_mission_run_tests PRIVATE agarre_test_support nlohmann_json::nlohmann_json Catch2::Catch2)
+target_compile_definitions(agarre_mission_run_tests PRIVATE
+  AGARRE_CLI_PATH="$<TARGET_FILE:agarre>" AGARRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+agarre_set_warnings(agarre_mission_run_tests)
+add_dependencies(agarre_mission_run_tests agarre agarre_mission agarre_sim agarre_sequencing agarre_control agarre_tracking)
+catch_discover_tests(agarre_mission_run_tests TEST_PREFIX "mission run: " PROPERTIES LABELS "mission_integration" TIMEOUT 300 ${AGARRE_GL_TEST_PROPERTIES})
+
+agarre_add_contract_test(agarre_mission SET mission.csv_log.file=${CMAKE_CURRENT_BINARY_DIR}/contract_series.csv)

@@ -1,0 +1,120 @@
+// Tests of the mission's motion library (plugins/mission/motion): tool motions by screws, the
+// final-close grasp plan, the workspace guard.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "agarre/mission/grasp_plan.hpp"
+#include "agarre/mission/tcp_motion.hpp"
+#include "agarre/mission/workspace_guard.hpp"
+
+using namespace agarre::mission;
+
+namespace {
+
+// Integrates a screw in e over dt (the floating gripper's exact kinematics, first order).
+Eigen::Isometry3d integrate(const Eigen::Isometry3d& pose, const Screw& s, double dt) {
+  Eigen::Isometry3d next = pose;
+  next.translation() += pose.linear() * s.head<3>() * dt;
+  const Eigen::Vector3d w = s.tail<3>() * dt;
+  if (w.norm() > 0) next.linear() = pose.linear() * Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix();
+  return next;
+}
+
+}  // namespace
+
+TEST_CASE("a pose vector round-trips and bad ones are refused") {
+  const Eigen::Isometry3d p = tool_down({0.4, -0.1, 0.2}, 0.7);
+  const Eigen::Quaterniond q(p.linear());
+  const auto back = pose_from_vector({0.4, -0.1, 0.2, q.x(), q.y(), q.z(), q.w()});
+  REQUIRE(back);
+  CHECK((back->matrix() - p.matrix()).norm() < 1e-12);
+  CHECK(tool_yaw(*back) == Approx(0.7));
+  CHECK_FALSE(pose_from_vector({1, 2, 3}));
+  CHECK_FALSE(pose_from_vector({0, 0, 0, 0, 0, 0, 0}));
+  CHECK_FALSE(pose_from_vector({0, 0, NAN, 0, 0, 0, 1}));
+}
+
+TEST_CASE("the tool pointing down has Z_e along -Z and a right-handed frame") {
+  const Eigen::Isometry3d p = tool_down({0, 0, 0.3}, 0.0);
+  CHECK((p.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm() < 1e-15);
+  CHECK((p.linear().col(1) - Eigen::Vector3d(0, -1, 0)).norm() < 1e-15);
+  CHECK(p.linear().determinant() == Approx(1.0));
+}
+
+TEST_CASE("screw_towards brings the tool to the goal, turning included, within its speed limits") {
+  Eigen::Isometry3d pose = tool_down({0.45, 0.0, 0.30}, 0.2);
+  const Eigen::Isometry3d goal = tool_down({0.50, 0.05, 0.05}, 1.4);
+  const MotionGains gains{2.0, 2.0, 0.05, 0.5};
+  int steps = 0;
+  for (; steps < 2000 && !reached(pose, goal, 0.0005, 0.002); ++steps) {
+    const Screw s = screw_towards(pose, goal, gains);
+    CHECK(s.head<3>().norm() <= 0.05 + 1e-12);
+    CHECK(s.tail<3>().norm() <= 0.5 + 1e-12);
+    pose = integrate(pose, s, 0.01);
+  }
+  CHECK(steps < 2000);
+  CHECK(reached(pose, goal, 0.0005, 0.002));
+  CHECK_FALSE(reached(tool_down({0.45, 0.0, 0.30}, 0.2), goal, 0.0005, 0.002));
+}
+
+TEST_CASE("the grasp plan centres the tool on the grasp, along the grasp line, above the table") {
+  GraspPlanParams params;
+  params.opening_margin_m = 0.005;
+  // A 40 mm grasp at 30 degrees, on a 10 mm thick object.
+  const Eigen::Vector3d a(0.40, 0.00, 0.010), b = a + 0.04 * Eigen::Vector3d(std::cos(0.5236), std::sin(0.5236), 0.0);
+  const GraspPlan plan = plan_grasp(a, b, 0.0, params);
+  REQUIRE(plan.ok());
+  CHECK(plan.grasp_width_m == Approx(0.04));
+  CHECK(plan.opening_m == Approx(0.05));
+  CHECK((plan.at_grasp.translation() - Eigen::Vector3d(0.5 * (a + b).x(), 0.5 * (a + b).y(), 0.004)).norm() < 1e-12);
+  CHECK(plan.above.translation().z() == Approx(0.040));
+  CHECK(tool_yaw(plan.at_grasp) == Approx(0.5236).margin(1e-9));
+  // X_e (the closing direction) along the grasp line.
+  CHECK(std::abs(plan.at_grasp.linear().col(0).dot((b - a).normalized())) == Approx(1.0));
+}
+
+TEST_CASE("the grasp plan turns the least of the two opposite yaws") {
+  const Eigen::Vector3d a(0.4, 0.0, 0.003), b(0.36, 0.0, 0.003);  // the line points along -X
+  const GraspPlan plan = plan_grasp(a, b, 0.1, {});
+  REQUIRE(plan.ok());
+  CHECK(tool_yaw(plan.at_grasp) == Approx(0.0).margin(1e-12));
+  const GraspPlan turned = plan_grasp(a, b, 2.0, {});
+  // A 3 mm object: the fingertips at mid-thickness, below the 4 mm fingertip height.
+  CHECK(plan.at_grasp.translation().z() == Approx(0.0015));
+  CHECK(std::abs(tool_yaw(turned.at_grasp)) == Approx(std::numbers::pi));
+}
+
+TEST_CASE("the grasp plan refuses what the gripper cannot do, saying why") {
+  const Eigen::Vector3d a(0.4, 0.0, 0.003);
+  CHECK_THAT(plan_grasp(a, a + Eigen::Vector3d(0.099, 0, 0), 0.0, {}).error, Catch::Contains("more than the gripper"));
+  CHECK_THAT(plan_grasp(a, a, 0.0, {}).error, Catch::Contains("coincide"));
+  CHECK_THAT(plan_grasp({0.4, 0, 0.0005}, {0.44, 0, 0.0005}, 0.0, {}).error, Catch::Contains("too low to grasp"));
+  CHECK_THAT(plan_grasp({0.4, 0, NAN}, {0.44, 0, 0.01}, 0.0, {}).error, Catch::Contains("not finite"));
+}
+
+TEST_CASE("the workspace guard removes only the motion that leaves the box or pushes into the table") {
+  const Workspace box;
+  Screw s;
+  s << 0.01, 0.02, 0.03, 0.0, 0.0, 0.2;  // in e; the tool points down, yaw 0: world (vx, -vy, -vz)
+  const Eigen::Isometry3d inside = tool_down({0.5, 0.0, 0.2}, 0.0);
+  GuardResult g = guard_workspace(s, inside, box, false);
+  CHECK_FALSE(g.clipped);
+  CHECK((g.command - s).norm() < 1e-15);
+  // Below the box: moving down (e +z) is removed, the rest kept.
+  g = guard_workspace(s, tool_down({0.5, 0.0, 0.001}, 0.0), box, false);
+  CHECK(g.outside);
+  CHECK(g.clipped);
+  CHECK(g.command(2) == Approx(0.0).margin(1e-15));
+  CHECK(g.command(0) == Approx(0.01));
+  CHECK(g.command(5) == Approx(0.2));
+  CHECK_THAT(g.reason, Catch::Contains("tcp z"));
+  // Moving back up from below is allowed.
+  Screw up = s;
+  up(2) = -0.03;
+  CHECK_FALSE(guard_workspace(up, tool_down({0.5, 0.0, 0.001}, 0.0), box, false).clipped);
+  // Table contact inside the box: no downward motion.
+  g = guard_workspace(s, inside, box, true);
+  CHECK(g.command(2) == Approx(0.0).margin(1e-15));
+  CHECK_THAT(g.reason, Catch::Contains("table"));
+}
