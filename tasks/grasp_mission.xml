@@ -6,9 +6,10 @@
      recoveries of sequencing.grasp_mission (re-acquire, re-position, reopen-retreat-retry, safe
      stop). The behaviors are behaviors/grasp_mission.xml; this file adds the simulated robot,
      binds the sequencer's states and events, and logs.
-       agarre run tasks/grasp_mission.xml
-     Leaves out/mission/series.csv (tcp, errors, velocity screw, object pose, contacts, states)
-     and out/mission/mission.avi (the annotated stereo views).
+       agarre run tasks/grasp_mission.xml --out out/mission && agarre report out/mission
+     Leaves ${out}/series.csv (tcp, errors, velocity screw, object pose, grasp point targets,
+     contacts, states), ${out}/mission.avi (the annotated stereo views) and, with --out, the run
+     report ${out}/report.json; ${out} is --out's folder, out/grasp_mission without it.
      The grasp is tracked with the B-spline translation (translation="bspline" below): with the
      moments the tracked grasp points wander by about 10 px along the object here and the law
      never settles (docs in /work/notes/report_mission.md).
@@ -82,14 +83,16 @@
   </sequencer>
 
   <component id="series" type="mission.csv_log">
-    <param name="file" value="out/mission/series.csv"/>
-    <param name="names" value="tcp error velocity object left_force right_force max_error_px width law phase"/>
-    <param name="sizes" value="7 8 6 7"/>
+    <param name="file" value="${out}/series.csv"/>
+    <param name="names" value="tcp error velocity object left_target right_target left_force right_force max_error_px width law phase"/>
+    <param name="sizes" value="7 8 6 7 4 4"/>
   </component>
   <connect from="arm.tcp_pose" to="series.v0"/>
   <connect from="mission.error" to="series.v1"/>
   <connect from="mission.velocity" to="series.v2"/>
   <connect from="truth.object_pose" to="series.v3"/>
+  <connect from="mission.left_target" to="series.v4"/>
+  <connect from="mission.right_target" to="series.v5"/>
   <connect from="contacts.left_force_n" to="series.s0"/>
   <connect from="contacts.right_force_n" to="series.s1"/>
   <connect from="mission.max_error_px" to="series.s2"/>
@@ -109,7 +112,7 @@
   <connect from="left_view.image" to="stereo_view.left"/>
   <connect from="right_view.image" to="stereo_view.right"/>
   <component id="video" type="vision.frame_writer">
-    <param name="video" value="out/mission/mission.avi"/>
+    <param name="video" value="${out}/mission.avi"/>
     <param name="fps" value="25"/>
     <param name="window" value="off"/>
   </component>

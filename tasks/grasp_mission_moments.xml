@@ -70,14 +70,16 @@
   </sequencer>
 
   <component id="series" type="mission.csv_log">
-    <param name="file" value="out/grasp_mission_moments/series.csv"/>
-    <param name="names" value="tcp error velocity object left_force right_force max_error_px width law phase"/>
-    <param name="sizes" value="7 8 6 7"/>
+    <param name="file" value="${out}/series.csv"/>
+    <param name="names" value="tcp error velocity object left_target right_target left_force right_force max_error_px width law phase"/>
+    <param name="sizes" value="7 8 6 7 4 4"/>
   </component>
   <connect from="arm.tcp_pose" to="series.v0"/>
   <connect from="mission.error" to="series.v1"/>
   <connect from="mission.velocity" to="series.v2"/>
   <connect from="truth.object_pose" to="series.v3"/>
+  <connect from="mission.left_target" to="series.v4"/>
+  <connect from="mission.right_target" to="series.v5"/>
   <connect from="contacts.left_force_n" to="series.s0"/>
   <connect from="contacts.right_force_n" to="series.s1"/>
   <connect from="mission.max_error_px" to="series.s2"/>
@@ -97,7 +99,7 @@
   <connect from="left_view.image" to="stereo_view.left"/>
   <connect from="right_view.image" to="stereo_view.right"/>
   <component id="video" type="vision.frame_writer">
-    <param name="video" value="out/grasp_mission_moments/mission.avi"/>
+    <param name="video" value="${out}/mission.avi"/>
     <param name="fps" value="25"/>
     <param name="window" value="off"/>
   </component>

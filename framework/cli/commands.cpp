@@ -19,6 +19,7 @@
 #include "agarre/host/hot_swap.hpp"
 #include "agarre/host/reference.hpp"
 #include "agarre/host/xml_loader.hpp"
+#include "run_output.hpp"
 
 namespace agarre::cli {
 namespace {
@@ -160,7 +161,8 @@ int ctl_command(const CtlOptions& opts) {
 
 int validate_command(const CommonOptions& common, const std::string& task_file, const std::vector<std::string>& sets) {
   setup_logging(common);
-  std::vector<ParamOverride> overrides;
+  // Checked with the values a run without --out would have.
+  std::vector<ParamOverride> overrides = out_overrides(task_file, default_out_dir(task_file));
   if (!parse_sets(sets, overrides)) return exit_usage;
   PluginHost host;
   add_paths(host, common);
@@ -176,9 +178,22 @@ int validate_command(const CommonOptions& common, const std::string& task_file, 
   return exit_ok;
 }
 
-int run_command(const CommonOptions& common, const RunOptions& opts) {
+int run_command(const CommonOptions& common, const RunOptions& given) {
   setup_logging(common);
-  std::vector<ParamOverride> overrides;
+  RunOptions opts = given;
+  // ${out}: the parameters that name it become overrides, before the --set ones.
+  const std::string out_dir = opts.out_dir.empty() ? default_out_dir(opts.task_file) : opts.out_dir;
+  std::vector<ParamOverride> overrides = out_overrides(opts.task_file, out_dir);
+  if (!opts.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(opts.out_dir, ec);
+    if (ec) {
+      std::cerr << "--out: cannot create '" << opts.out_dir << "': " << ec.message() << "\n";
+      return exit_usage;
+    }
+    if (opts.report_file.empty()) opts.report_file = (std::filesystem::path(opts.out_dir) / "report.json").string();
+  }
+  const std::size_t out_parameters = overrides.size();
   if (!parse_sets(opts.sets, overrides)) return exit_usage;
   PluginHost host;
   add_paths(host, common);
@@ -195,6 +210,13 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
   if (opts.clock == "wall") s.clock = ClockMode::wall;
   spdlog::info("task '{}': {} components, {} connections, period {} s, {} thread(s)", s.name, task->nodes().size(),
                task->edges().size(), s.period_s, s.threads);
+  if (out_parameters > 0) spdlog::info("output folder (${{out}} in {} parameter(s)): {}", out_parameters, out_dir);
+  std::vector<ShownValue> shown(opts.shows.size());
+  for (std::size_t k = 0; k < opts.shows.size(); ++k)
+    if (const std::string why = resolve_shown(*task, opts.shows[k], shown[k]); !why.empty()) {
+      std::cerr << why << "\n";
+      return exit_usage;
+    }
 
   Executor exec(*task);
   std::map<std::string, std::uint64_t> failure_logged;
@@ -208,9 +230,14 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
       spdlog::info("[{}] cycle {}: signal '{}'{}", sig.component, sig.cycle, sig.name, sig.detail.empty() ? "" : ": " + sig.detail);
     }
   });
+  std::string state;  // the sequencer's, for the progress line
   if (const auto* seq = task->sequencer()) {
-    spdlog::info("sequencer '{}' ({}): starts in '{}'", seq->name, seq->type, seq->sequencer().initial_state());
-    exec.on_transition([](const SequencerTransition& t) { spdlog::info("{}", transition_line(t)); });
+    state = seq->sequencer().initial_state();
+    spdlog::info("sequencer '{}' ({}): starts in '{}'", seq->name, seq->type, state);
+    exec.on_transition([&state](const SequencerTransition& t) {
+      state = t.to;
+      spdlog::info("{}", transition_line(t));
+    });
   }
   // Hot swap: commands from the control socket and the console, the watch of files.
   std::shared_ptr<HotSwap> hot_swap;  // shared with the console thread, which may outlive the run
@@ -248,7 +275,9 @@ int run_command(const CommonOptions& common, const RunOptions& opts) {
     if (now - last < std::chrono::seconds(1)) return;
     last = now;
     std::string total = s.cycles ? " / " + std::to_string(*s.cycles) : "";
-    spdlog::info("cycle {}{}  task time {:.2f} s  step {:.3f} ms", rep.cycle + 1, total, rep.time_s, rep.compute_s * 1e3);
+    std::string extra = state.empty() ? "" : "  " + state;
+    for (const auto& v : shown) extra += "  " + shown_text(v);
+    spdlog::info("cycle {}{}  task time {:.2f} s  step {:.3f} ms{}", rep.cycle + 1, total, rep.time_s, rep.compute_s * 1e3, extra);
   });
   g_running.store(nullptr);
   if (hot_swap) hot_swap->close();  // before the control thread is joined: it may be waiting on a reply

@@ -25,6 +25,10 @@ struct RunOptions {
   long long cycles = -1;  // overrides the task's <run cycles>
   std::string clock;      // overrides the task's clock mode
   std::string report_file;
+  // The run's output folder: ${out} in the task's parameter values, and DIR/report.json unless
+  // --report names another file (empty: ${out} is out/<task name>, no report).
+  std::string out_dir;
+  std::vector<std::string> shows;  // --show path.port[index]: values on the progress line
   bool quiet = false;
   // Hot swap (docs/hot-swap.md): a control socket ("auto": the default folder), the console,
   // and the watch of plugin libraries and task files (poll period, s; 0: off).

@@ -16,15 +16,16 @@
 namespace {
 
 // `agarre landmark ...` runs the control package's `agarre-landmark` tool from beside this
-// executable (git-style), so that the framework's command does not depend on the package.
-int forward_to_tool(const char* tool, int argc, char** argv) {
+// executable (git-style), so that the framework's command does not depend on the package;
+// `agarre report ...` runs the mission package's `agarre-mission-report` the same way.
+int forward_to_tool(const char* tool, const char* package, int argc, char** argv) {
   const auto path = std::filesystem::path(boost::dll::program_location().parent_path().string()) / tool;
   std::vector<char*> args{const_cast<char*>(path.c_str())};
   for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
   args.push_back(nullptr);
   ::execv(path.c_str(), args.data());
-  std::fprintf(stderr, "agarre %s: cannot run '%s' (%s); it comes with the control package (-DAGARRE_WITH_CONTROL=ON)\n",
-               argv[1], path.c_str(), std::strerror(errno));
+  std::fprintf(stderr, "agarre %s: cannot run '%s' (%s); it comes with the %s\n", argv[1], path.c_str(), std::strerror(errno),
+               package);
   return agarre::cli::exit_usage;
 }
 
@@ -32,7 +33,10 @@ int forward_to_tool(const char* tool, int argc, char** argv) {
 
 int main(int argc, char** argv) {
   using namespace agarre::cli;
-  if (argc > 1 && std::string(argv[1]) == "landmark") return forward_to_tool("agarre-landmark", argc, argv);
+  if (argc > 1 && std::string(argv[1]) == "landmark")
+    return forward_to_tool("agarre-landmark", "control package (-DAGARRE_WITH_CONTROL=ON)", argc, argv);
+  if (argc > 1 && std::string(argv[1]) == "report")
+    return forward_to_tool("agarre-mission-report", "mission package (the simulator, grasp, tracking and control packages)", argc, argv);
   CLI::App app{"agarre: behavior-based robot control tasks for visual grasp execution"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(AGARRE_VERSION_STRING));
@@ -48,6 +52,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--cycles", run.cycles, "Run this many cycles (overrides <run cycles>)")->check(CLI::NonNegativeNumber);
   run_cmd->add_option("--clock", run.clock, "Override the clock mode")->check(CLI::IsMember({"wall", "free"}));
   run_cmd->add_option("--report", run.report_file, "Write a JSON run report here");
+  run_cmd->add_option("--out", run.out_dir,
+                      "Output folder: ${out} in the task's parameter values (default out/<task name>); report in DIR/report.json");
+  run_cmd->add_option("--show", run.shows, "Add a component output to the progress line: path.port or path.port[index] (repeatable)");
   run_cmd->add_flag("-q,--quiet", run.quiet, "No progress lines");
   run_cmd->add_option("--control", run.control_socket,
                       "Serve control commands on this Unix socket ('auto': <runtime folder>/<task>-<pid>.sock)");
@@ -84,6 +91,7 @@ int main(int argc, char** argv) {
   // Listed for --help; handled by forward_to_tool() before parsing.
   app.add_subcommand("landmark", "Learn the landmark segment from a stereo pair of a template (agarre-landmark)")
       ->allow_extras();
+  app.add_subcommand("report", "Plots and an HTML page of a mission run folder (agarre-mission-report DIR)")->allow_extras();
 
   std::string schema_out;
   auto* schema_cmd = app.add_subcommand("schema", "Write an XSD of task files for editor completion");

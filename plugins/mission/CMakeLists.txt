@@ -1,5 +1,6 @@
 # The mission package (issue 8): the behaviors of a grasp mission around the visual approach,
 # the concurrent safety guard and their motion library; the landmark template set-up of the
-# default mission (data/, scripts/make_sim_landmark.sh).
+# default mission (data/, scripts/make_sim_landmark.sh); the report of a run (report/: plots, HTML).
 add_subdirectory(motion)
 add_subdirectory(components)
+add_subdirectory(report)
