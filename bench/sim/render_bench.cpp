@@ -108,7 +108,7 @@ BENCHMARK(BM_CallOverhead)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 void BM_SensorEffects(benchmark::State& state) {
   cv::Mat grey(480, 640, CV_8UC1, cv::Scalar(120));
-  cv::Mat work;
+  SensorWorkspace work;  // the noise bank is drawn in the first iteration
   SensorEffects effects;
   effects.noise_sigma_grey = 2.0;
   effects.blur_sigma_px = state.range(0) != 0 ? 0.8 : 0.0;

@@ -21,6 +21,9 @@ agarre_add_algorithm_library(agarre_sim_render ALIAS sim_render
   src/shaders.cpp
   src/framebuffers.cpp
   src/material.cpp
+  src/texture_pattern.cpp
+  src/noise_texture.cpp
+  src/noise_bank.cpp
   src/scene_renderer.cpp
   src/sensor_model.cpp
   PUBLIC agarre::vision_camera Eigen3::Eigen opencv_core opencv_imgproc

@@ -110,7 +110,11 @@ int mask_violations(const cv::Mat& mask, const std::vector<cv::Point2f>& hull, s
 }  // namespace
 
 TEST_CASE("the outlines of an extruded rectangle and disk match their analytic projection within 1 px") {
-  auto renderer = make_renderer();
+  // 4x multisampling locates edges to ~0.1 px; without it a pixel is all or nothing, so the
+  // 50 % crossing is off by up to half a pixel (a quarter on average).
+  const int msaa = GENERATE(4, 0);
+  const double mean_bound_px = msaa > 0 ? 0.2 : 0.4;
+  auto renderer = make_renderer(RenderBackend::automatic, msaa);
   const KnownScene scene = add_known_scene(*renderer);
   const float threshold = static_cast<float>(255.0 * (kTableAlbedo + kObjectAlbedo) / 2.0);
   for (const bool left : {true, false}) {
@@ -126,12 +130,12 @@ TEST_CASE("the outlines of an extruded rectangle and disk match their analytic p
                           Case{"disk", scene.disk, disk_points(0.02, kObjectThicknessM)}}) {
       const std::vector<cv::Point2f> hull = projected_hull(camera, c.object.world_from_mesh, c.outline);
       const EdgeOffsets offsets = edge_offsets(image.grey, hull, threshold);
-      INFO((left ? "left" : "right") << " camera, " << c.name << ": " << offsets.samples << " samples, max "
+      INFO("msaa " << msaa << ", " << (left ? "left" : "right") << " camera, " << c.name << ": " << offsets.samples << " samples, max "
                                      << offsets.max_abs_px << " px, mean " << offsets.mean_abs_px << " px");
       CHECK(offsets.samples > 50);
       CHECK(offsets.max_abs_px < 1.0);
-      // A half-pixel error in the projection would show as a mean of 0.5 px.
-      CHECK(offsets.mean_abs_px < 0.2);
+      // A half-pixel error in the projection would show as a mean of 0.5 px (msaa 4: 0.3 px).
+      CHECK(offsets.mean_abs_px < mean_bound_px);
       CHECK(mask_violations(image.mask, hull, c.object.mask_id, 0.75) == 0);
     }
   }

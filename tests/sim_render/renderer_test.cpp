@@ -126,6 +126,52 @@ TEST_CASE("a checker texture has the given contrast and square size") {
   CHECK(std::min(centre, next) == Approx(102).margin(1));   // 0.8 * (1 - 0.5) * 255
 }
 
+TEST_CASE("the baked value-noise texture shows the pattern at the given contrast and scale") {
+  auto renderer = make_renderer();
+  Material material = matte(0.8);
+  material.texture.kind = TextureKind::value_noise;
+  material.texture.contrast = 0.6;
+  material.texture.scale_m = 0.02;
+  material.texture.offset_m = {0.3, -0.1};
+  REQUIRE(renderer->add_mesh(plane(3.0), material, 1).ok());
+  Lighting flat;
+  flat.ambient = 1.0;
+  flat.intensity = 0.0;
+  REQUIRE(renderer->set_lighting(flat).ok());
+  // Near and far: the texture is magnified at 0.3 m (44 px per cell) and minified at 5 m
+  // (2.7 px per cell); both point-sample it, as the procedural shader did.
+  for (const double height : {0.3, 5.0}) {
+    const RenderCamera camera = looking_down(head_camera(true), {0.01, 0.02, height});
+    RenderedImage image;
+    REQUIRE(renderer->render(camera, {}, image).ok());
+    double worst = 0.0, sum = 0.0;
+    int count = 0, lowest = 255, highest = 0;
+    for (int v = 4; v < 480; v += 7) {
+      for (int u = 4; u < 640; u += 7) {
+        // The pixel centre's point on the plane z = 0 (camera X along world X, Y along -Y).
+        const auto& k = camera.intrinsics;
+        const Eigen::Vector2d xy(0.01 + height * (u - k.u0_px) / k.fx_px(), 0.02 - height * (v - k.v0_px) / k.fy_px());
+        const double expected = 255.0 * 0.8 * (1.0 - 0.6 * (1.0 - texture_pattern(material.texture, xy)));
+        const int got = image.grey.at<std::uint8_t>(v, u);
+        worst = std::max(worst, std::abs(got - expected));
+        sum += std::abs(got - expected);
+        lowest = std::min(lowest, got);
+        highest = std::max(highest, got);
+        ++count;
+      }
+    }
+    INFO("height " << height << " m: worst " << worst << ", mean " << sum / count << " grey levels, range " << lowest
+                   << ".." << highest);
+    // The nearest of 32 texels per cell: the pattern's slope times 1/64 cell, here with a swing of
+    // 122 grey levels (contrast 0.6, albedo 0.8); the default table's swing is 19.
+    CHECK(worst < 4.0);
+    CHECK(sum / count < 1.0);
+    // The contrast: the pattern's extremes (~0.1 and ~0.9 for two octaves) reach 0.46 and 0.76 of the albedo.
+    CHECK(highest > 0.8 * 255 * 0.9);
+    CHECK(lowest < 0.8 * 255 * 0.55);
+  }
+}
+
 TEST_CASE("meshes behind the camera or across its plane are clipped, not a crash") {
   auto renderer = make_renderer();
   const KnownScene scene = add_known_scene(*renderer);

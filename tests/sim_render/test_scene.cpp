@@ -62,9 +62,10 @@ KnownScene add_known_scene(SceneRenderer& renderer) {
   return scene;
 }
 
-std::unique_ptr<SceneRenderer> make_renderer(RenderBackend backend) {
+std::unique_ptr<SceneRenderer> make_renderer(RenderBackend backend, int msaa_samples) {
   SceneRendererOptions options;
   options.context.backend = backend;
+  options.msaa_samples = msaa_samples;
   SceneRenderer::Created created = SceneRenderer::create(options);
   INFO(created.error);
   REQUIRE(created.renderer);

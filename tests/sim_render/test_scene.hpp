@@ -52,7 +52,7 @@ inline Material matte(double albedo) {
   return m;
 }
 
-// A renderer of the given backend (REQUIREs success).
-std::unique_ptr<SceneRenderer> make_renderer(RenderBackend backend = RenderBackend::automatic);
+// A renderer of the given backend and multisampling (REQUIREs success).
+std::unique_ptr<SceneRenderer> make_renderer(RenderBackend backend = RenderBackend::automatic, int msaa_samples = 4);
 
 }  // namespace agarre::sim::test

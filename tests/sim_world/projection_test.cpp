@@ -19,17 +19,20 @@ namespace {
 
 using vision::CameraSide;
 
-const std::string kSceneXml = R"(<?xml version="1.0"?>
+// `msaa`: the stereo head's multisampling.
+std::string scene_xml(int msaa) {
+  return R"(<?xml version="1.0"?>
 <scene version="1" name="projection test" seed="3">
   <physics time_step_s="0.004" solver_iterations="50"/>
   <table grey="0.3" texture="none"/>
   <light direction="0 0 1" intensity="0.6" ambient="0.3"/>
   <robot mode="floating" start_tcp_m="0.45 0 0.2"/>
   <gripper start_opening_m="0.09"/>
-  <stereo_head noise_sigma="0" depth="true"/>
-  <object file=")" + object_file("rectangle_80x40") +
-                               R"(" x_m="0.45" y_m="0.05" yaw_rad="0.1" grey="0.9"/>
+  <stereo_head noise_sigma="0" depth="true" msaa=")" +
+         std::to_string(msaa) + R"("/>
+  <object file=")" + object_file("rectangle_80x40") + R"(" x_m="0.45" y_m="0.05" yaw_rad="0.1" grey="0.9"/>
 </scene>)";
+}
 
 struct Polygon {
   std::vector<Eigen::Vector2d> corners;  // pixels, in order around the polygon
@@ -93,7 +96,9 @@ Disagreement compare(const Polygon& polygon, const cv::Mat& visible, Inside insi
 }  // namespace
 
 TEST_CASE("the rendered block lies where its outline projects, within 1 px", "[projection]") {
-  auto world = build_world(scene_from_text(kSceneXml), 3);
+  const int msaa = GENERATE(4, 0);  // anti-aliased, and the cheaper images without
+  INFO("msaa " << msaa);
+  auto world = build_world(scene_from_text(scene_xml(msaa)), 3);
   REQUIRE(world->can_render());
   world->advance(0.2);  // let the block settle on the table
 
@@ -158,12 +163,14 @@ TEST_CASE("the rendered block lies where its outline projects, within 1 px", "[p
     INFO("grey: " << by_grey.far_from_edge << " pixels off by more than 1 px (worst " << by_grey.worst_px << " px), "
                   << by_grey.near_edge << " within 1 px");
     CHECK(by_grey.far_from_edge == 0);
-    CHECK(by_grey.worst_px < 0.5);  // the 4x multisampled edges put the threshold within half a pixel
+    // Multisampled edges put the threshold within half a pixel; without, a pixel is the block's
+    // when its centre is inside (the rasterisation rule), so the same bound holds.
+    CHECK(by_grey.worst_px < 0.5);
   }
 }
 
 TEST_CASE("a point's true projection moves with the stereo head as the calibration says", "[projection]") {
-  auto world = build_world(scene_from_text(kSceneXml), 3, /*render=*/false);
+  auto world = build_world(scene_from_text(scene_xml(4)), 3, /*render=*/false);
   // A point on the left camera's optical axis, 0.25 m in front, projects on its principal point;
   // on the right image it is shifted by f * baseline / Z = 666.67 * 0.06 / 0.25 = 160 px to the left.
   const Eigen::Isometry3d left = world->camera_pose(CameraSide::left);

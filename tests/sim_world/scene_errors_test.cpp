@@ -26,6 +26,7 @@ TEST_CASE("a scene file with errors gives one file:line message per mistake", "[
   <robot mode="floating" start_tcp_m="0.45 0 -0.1"/>
   <object file="no_such_object.xml" x_m="0.45"/>
   <object file=")" + object_file("disk_40") + R"(" x_m="9"/>
+  <stereo_head msaa="3"/>
 </scene>
 )");
   const SceneLoad load = load_scene_file(file);
@@ -36,6 +37,7 @@ TEST_CASE("a scene file with errors gives one file:line message per mistake", "[
   CHECK_THAT(all, Catch::Contains(file + ":4: error:") && Catch::Contains("start_tcp_m"));
   CHECK_THAT(all, Catch::Contains(file + ":5: error:") && Catch::Contains("no_such_object.xml"));
   CHECK_THAT(all, Catch::Contains(file + ":6: error:") && Catch::Contains("off the table"));
+  CHECK_THAT(all, Catch::Contains(file + ":7: error:") && Catch::Contains("msaa is '3', expected one of"));
 }
 
 TEST_CASE("a broken object file is reported by SimWorld::build with both files' lines", "[errors]") {

@@ -57,6 +57,7 @@ std::string Framebuffers::make_grey(const GlFunctions& gl) {
   gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, shade_colour_);
   gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, shade_depth_);
   if (std::string error = complete(gl, "multisampled grey"); !error.empty()) return error;
+  if (samples_ == 0) return {};  // drawn single-sampled: read straight from it, no resolve
 
   resolve_colour_ = renderbuffer(gl, GL_R8, 0, width_, height_);
   gl.GenFramebuffers(1, &resolve_fbo_);

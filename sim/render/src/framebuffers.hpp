@@ -1,6 +1,7 @@
 // The render targets of one image size: a multisampled grey buffer with its depth buffer and the
-// single-sampled buffer it is resolved into (the anti-aliased camera image), and, made on first
-// use, the single-sampled depth-along-Z (R32F) and mask-id (R16UI) targets.
+// single-sampled buffer it is resolved into (the anti-aliased camera image; without
+// multisampling the grey buffer is read directly), and, made on first use, the single-sampled
+// depth-along-Z (R32F) and mask-id (R16UI) targets.
 #pragma once
 
 #include <string>
@@ -16,7 +17,9 @@ class Framebuffers final {
   void destroy(const GlFunctions& gl);
 
   GLuint shade() const { return shade_fbo_; }
-  GLuint resolved() const { return resolve_fbo_; }
+  bool multisampled() const { return samples_ > 0; }
+  // Where the finished grey image is: the resolve target, or the grey buffer itself.
+  GLuint resolved() const { return samples_ > 0 ? resolve_fbo_ : shade_fbo_; }
   GLuint ids() const { return id_fbo_; }
 
  private:

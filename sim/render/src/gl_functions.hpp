@@ -68,7 +68,13 @@ namespace agarre::sim::detail {
   X(Uniform3fv, UNIFORM3FV)                                                 \
   X(Uniform1f, UNIFORM1F)                                                   \
   X(Uniform1i, UNIFORM1I)                                                   \
-  X(Uniform1ui, UNIFORM1UI)
+  X(Uniform1ui, UNIFORM1UI)                                                 \
+  X(GenTextures, GENTEXTURES)                                               \
+  X(DeleteTextures, DELETETEXTURES)                                         \
+  X(BindTexture, BINDTEXTURE)                                               \
+  X(ActiveTexture, ACTIVETEXTURE)                                           \
+  X(TexImage2D, TEXIMAGE2D)                                                 \
+  X(TexParameteri, TEXPARAMETERI)
 
 struct GlFunctions {
 #define AGARRE_GL_MEMBER(name, upper) PFNGL##upper##PROC name = nullptr;

@@ -1,6 +1,7 @@
 #include "agarre/sim/scene_renderer.hpp"
 
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -90,7 +91,9 @@ struct SceneRenderer::Impl {
   SceneRendererOptions options;
   std::unique_ptr<GlContext> context;
   detail::Programs programs;
-  detail::Framebuffers framebuffers;
+  // One set of targets per view of a stereo pair, so that both are drawn before either is read
+  // back: llvmpipe's threads rasterise the left view while the right one is set up.
+  std::array<detail::Framebuffers, 2> framebuffers;
   GLint max_size_px = 0;
   std::map<int, MeshRecord> meshes;  // ordered by id: the same drawing order every time
   int next_id = 0;
@@ -98,8 +101,10 @@ struct SceneRenderer::Impl {
   std::vector<Draw> draws;  // reused by every render
   mutable std::mutex mutex;  // scene state; taken before the context's own mutex
 
-  RenderStatus render_view(const GlFunctions& gl, const RenderCamera& camera, const RenderRequest& request,
-                           RenderedImage& out);
+  RenderStatus draw_view(const GlFunctions& gl, const RenderCamera& camera, const RenderRequest& request,
+                         detail::Framebuffers& targets);
+  RenderStatus read_view(const GlFunctions& gl, const RenderCamera& camera, const RenderRequest& request,
+                         const detail::Framebuffers& targets, RenderedImage& out);
   void set_shading_uniforms(const GlFunctions& gl, const detail::ShadeProgram& s, const Eigen::Vector3d& camera_position);
   void delete_mesh(const GlFunctions& gl, MeshRecord& mesh);
   RenderStatus with_mesh(MeshId id, const std::function<void(MeshRecord&)>& change);
@@ -145,7 +150,7 @@ SceneRenderer::~SceneRenderer() {
   if (!scope.ok()) return;  // destroying the context frees its objects anyway
   const GlFunctions& gl = scope.gl();
   for (auto& [id, mesh] : impl_->meshes) impl_->delete_mesh(gl, mesh);
-  impl_->framebuffers.destroy(gl);
+  for (detail::Framebuffers& targets : impl_->framebuffers) targets.destroy(gl);
   detail::delete_programs(gl, impl_->programs);
 }
 
@@ -270,7 +275,9 @@ RenderStatus SceneRenderer::render(const RenderCamera& camera, const RenderReque
   const std::lock_guard lock(impl_->mutex);
   GlContext::Scope scope(*impl_->context);
   if (!scope.ok()) return {scope.error()};
-  return impl_->render_view(scope.gl(), camera, request, out);
+  const GlFunctions& gl = scope.gl();
+  if (RenderStatus status = impl_->draw_view(gl, camera, request, impl_->framebuffers[0]); !status.ok()) return status;
+  return impl_->read_view(gl, camera, request, impl_->framebuffers[0], out);
 }
 
 RenderStatus SceneRenderer::render_stereo(const RenderCamera& left, const RenderCamera& right,
@@ -279,10 +286,14 @@ RenderStatus SceneRenderer::render_stereo(const RenderCamera& left, const Render
   const std::lock_guard lock(impl_->mutex);
   GlContext::Scope scope(*impl_->context);
   if (!scope.ok()) return {scope.error()};
-  RenderStatus status = impl_->render_view(scope.gl(), left, request, left_out);
-  if (!status.ok()) return {"left camera: " + status.error};
-  status = impl_->render_view(scope.gl(), right, request, right_out);
-  if (!status.ok()) return {"right camera: " + status.error};
+  const GlFunctions& gl = scope.gl();
+  auto& [left_targets, right_targets] = impl_->framebuffers;
+  if (RenderStatus st = impl_->draw_view(gl, left, request, left_targets); !st.ok()) return {"left camera: " + st.error};
+  if (RenderStatus st = impl_->draw_view(gl, right, request, right_targets); !st.ok()) return {"right camera: " + st.error};
+  if (RenderStatus st = impl_->read_view(gl, left, request, left_targets, left_out); !st.ok())
+    return {"left camera: " + st.error};
+  if (RenderStatus st = impl_->read_view(gl, right, request, right_targets, right_out); !st.ok())
+    return {"right camera: " + st.error};
   return {};
 }
 
@@ -297,8 +308,8 @@ void SceneRenderer::Impl::set_shading_uniforms(const GlFunctions& gl, const deta
   gl.Uniform3fv(s.camera_position, 1, eye.data());
 }
 
-RenderStatus SceneRenderer::Impl::render_view(const GlFunctions& gl, const RenderCamera& camera,
-                                              const RenderRequest& request, RenderedImage& out) {
+RenderStatus SceneRenderer::Impl::draw_view(const GlFunctions& gl, const RenderCamera& camera,
+                                            const RenderRequest& request, detail::Framebuffers& targets) {
   const vision::CameraIntrinsics& k = camera.intrinsics;
   if (const auto problems = k.problems(); !problems.empty()) return {"camera intrinsics: " + join(problems)};
   if (k.width_px > max_size_px || k.height_px > max_size_px) {
@@ -309,7 +320,7 @@ RenderStatus SceneRenderer::Impl::render_view(const GlFunctions& gl, const Rende
   const bool ids = request.depth || request.mask;
   const int w = k.width_px;
   const int h = k.height_px;
-  if (std::string error = framebuffers.prepare(gl, w, h, options.msaa_samples > 1 ? options.msaa_samples : 0, ids);
+  if (std::string error = targets.prepare(gl, w, h, options.msaa_samples > 1 ? options.msaa_samples : 0, ids);
       !error.empty()) {
     return {error};
   }
@@ -328,10 +339,14 @@ RenderStatus SceneRenderer::Impl::render_view(const GlFunctions& gl, const Rende
   // The grey image: multisampled, then resolved.
   const GLfloat background[4] = {static_cast<GLfloat>(lighting.background), 0.0F, 0.0F, 1.0F};
   const GLfloat far_depth = 1.0F;
-  gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffers.shade());
+  gl.BindFramebuffer(GL_FRAMEBUFFER, targets.shade());
   gl.Viewport(0, 0, w, h);
   gl.ClearBufferfv(GL_COLOR, 0, background);
   gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
+  if (programs.noise_texture != 0) {
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, programs.noise_texture);
+  }
   int in_use = -1;
   for (const Draw& d : draws) {
     const Material& m = d.mesh->material;
@@ -353,15 +368,17 @@ RenderStatus SceneRenderer::Impl::render_view(const GlFunctions& gl, const Rende
     gl.Uniform1f(s.shininess, static_cast<float>(m.shininess));
     draw_mesh(gl, *d.mesh);
   }
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers.shade());
-  gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffers.resolved());
-  gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  if (targets.multisampled()) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, targets.shade());
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, targets.resolved());
+    gl.BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
 
   // Depth along Z and mask ids: one sample per pixel centre, no blending of ids at edges.
   if (ids) {
     const GLfloat no_depth[4] = {0.0F, 0.0F, 0.0F, 0.0F};
     const GLuint no_id[4] = {0, 0, 0, 0};
-    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffers.ids());
+    gl.BindFramebuffer(GL_FRAMEBUFFER, targets.ids());
     gl.ClearBufferfv(GL_COLOR, 0, no_depth);
     gl.ClearBufferuiv(GL_COLOR, 1, no_id);
     gl.ClearBufferfv(GL_DEPTH, 0, &far_depth);
@@ -373,14 +390,21 @@ RenderStatus SceneRenderer::Impl::render_view(const GlFunctions& gl, const Rende
     }
   }
   gl.BindVertexArray(0);
+  return {};
+}
 
+RenderStatus SceneRenderer::Impl::read_view(const GlFunctions& gl, const RenderCamera& camera,
+                                            const RenderRequest& request, const detail::Framebuffers& targets,
+                                            RenderedImage& out) {
+  const int w = camera.intrinsics.width_px;
+  const int h = camera.intrinsics.height_px;
   // GL's row j is image row j (render_projection.hpp): read straight into the images.
-  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers.resolved());
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, targets.resolved());
   gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
   ensure(out.grey, h, w, CV_8UC1);
   gl.ReadPixels(0, 0, w, h, GL_RED, GL_UNSIGNED_BYTE, out.grey.data);
   if (request.depth) {
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers.ids());
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, targets.ids());
     gl.ReadBuffer(GL_COLOR_ATTACHMENT0);
     ensure(out.depth_m, h, w, CV_32FC1);
     gl.ReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, out.depth_m.data);
@@ -388,7 +412,7 @@ RenderStatus SceneRenderer::Impl::render_view(const GlFunctions& gl, const Rende
     out.depth_m.release();
   }
   if (request.mask) {
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, framebuffers.ids());
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, targets.ids());
     gl.ReadBuffer(GL_COLOR_ATTACHMENT1);
     ensure(out.mask, h, w, CV_16UC1);
     gl.ReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.mask.data);

@@ -5,6 +5,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "noise_bank.hpp"
+
 namespace agarre::sim {
 namespace {
 
@@ -40,7 +42,7 @@ std::uint64_t sensor_noise_seed(std::uint64_t seed, std::uint64_t frame_index, i
 }
 
 std::string apply_sensor_effects(const SensorEffects& effects, std::uint64_t frame_index, int camera_index,
-                                 cv::Mat& grey, cv::Mat* work) {
+                                 cv::Mat& grey, SensorWorkspace* workspace) {
   if (const auto problems = effects.problems(); !problems.empty()) {
     std::string out = "sensor effects: ";
     for (std::size_t i = 0; i < problems.size(); ++i) out += (i ? "; " : "") + problems[i];
@@ -48,20 +50,25 @@ std::string apply_sensor_effects(const SensorEffects& effects, std::uint64_t fra
   }
   if (grey.type() != CV_8UC1 || grey.empty()) return "sensor effects need a non-empty CV_8UC1 image";
   if (effects.is_identity()) return {};
-  cv::Mat local;
-  cv::Mat& f = work != nullptr ? *work : local;
+  SensorWorkspace local;
+  SensorWorkspace& ws = workspace != nullptr ? *workspace : local;
+  const bool noise = effects.noise_sigma_grey > 0.0;
+  if (noise && !(ws.bank && ws.bank->made_for(effects.seed, effects.noise_sigma_grey, grey.size()))) {
+    ws.bank = std::make_shared<const detail::NoiseBank>(effects.seed, effects.noise_sigma_grey, grey.size());
+  }
+  const detail::NoiseBank::Window window = detail::NoiseBank::window(effects.seed, frame_index, camera_index);
+  if (effects.gain == 1.0 && effects.blur_sigma_px == 0.0) {
+    // Whole grey levels plus noise: round(g + n) = g + round(n), added with 8-bit saturation.
+    cv::add(grey, ws.bank->rounded_positive(window), grey);
+    cv::subtract(grey, ws.bank->rounded_negative(window), grey);
+    return {};
+  }
+  cv::Mat& f = ws.work;
   grey.convertTo(f, CV_32F, effects.gain);  // gain commutes with the (linear) blur
   if (effects.blur_sigma_px > 0.0) {
     cv::GaussianBlur(f, f, cv::Size(0, 0), effects.blur_sigma_px, effects.blur_sigma_px, cv::BORDER_REFLECT);
   }
-  if (effects.noise_sigma_grey > 0.0) {
-    // cv::RNG's own generator and Gaussian: the same numbers on every platform, filled in row order.
-    cv::RNG rng(sensor_noise_seed(effects.seed, frame_index, camera_index));
-    for (int r = 0; r < f.rows; ++r) {
-      auto* row = f.ptr<float>(r);
-      for (int c = 0; c < f.cols; ++c) row[c] += static_cast<float>(rng.gaussian(effects.noise_sigma_grey));
-    }
-  }
+  if (noise) cv::add(f, ws.bank->noise(window), f);
   f.convertTo(grey, CV_8U);  // rounds to nearest and saturates to [0, 255]
   return {};
 }

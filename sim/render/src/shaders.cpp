@@ -1,5 +1,7 @@
 #include "shaders.hpp"
 
+#include "noise_texture.hpp"
+
 #include <vector>
 
 namespace agarre::sim::detail {
@@ -8,6 +10,7 @@ namespace {
 // Each source is compiled after "#version 330 core" and the variant's defines:
 //   TEXTURE_KIND  0 none, 1 checker, 2 value noise (TextureKind)
 //   SPECULAR      0 or 1
+//   NOISE_PERIOD_CELLS  kValueNoisePeriodCells (the baked value-noise texture's period)
 // Positions and normals are in the mesh frame; the matrices are computed in double on the CPU
 // (clip_from_mesh = clip_from_camera camera_from_world world_from_mesh) so that a far world
 // origin costs no float precision. The diffuse term is computed per vertex: with a directional
@@ -54,8 +57,7 @@ void main() {
 }
 )";
 
-// material.hpp gives the shading formula. Integer hashing keeps the noise identical on every
-// backend and independent of the rounding of sin() and friends.
+// material.hpp gives the shading formula.
 constexpr const char* kShadeFragmentShader = R"(
 in float diffuse_front;
 in float diffuse_back;
@@ -71,28 +73,9 @@ uniform float texture_contrast;
 #if TEXTURE_KIND == 1
 float pattern(vec2 p) { return float((int(floor(p.x)) + int(floor(p.y))) & 1); }
 #elif TEXTURE_KIND == 2
-uint mix_bits(uint h) {
-  h ^= h >> 16u;
-  h *= 0x7feb352du;
-  h ^= h >> 15u;
-  h *= 0x846ca68bu;
-  h ^= h >> 16u;
-  return h;
-}
-float lattice(ivec2 c) {
-  uint h = mix_bits(uint(c.x) * 0x9e3779b1u ^ mix_bits(uint(c.y) + 0x632be5abu));
-  return float(h & 0xffffu) / 65535.0;
-}
-float value_noise(vec2 p) {
-  vec2 i = floor(p);
-  vec2 f = p - i;
-  vec2 s = f * f * (3.0 - 2.0 * f);
-  ivec2 c = ivec2(i);
-  float bottom = mix(lattice(c), lattice(c + ivec2(1, 0)), s.x);
-  float top = mix(lattice(c + ivec2(0, 1)), lattice(c + ivec2(1, 1)), s.x);
-  return mix(bottom, top, s.y);
-}
-float pattern(vec2 p) { return (2.0 * value_noise(p) + value_noise(2.0 * p + vec2(17.3, 5.1))) / 3.0; }
+// One period of the value noise, baked once (noise_texture.hpp); p is in cells.
+uniform sampler2D noise_texture;
+float pattern(vec2 p) { return texture(noise_texture, p * (1.0 / NOISE_PERIOD_CELLS)).r; }
 #endif
 #if SPECULAR
 in vec3 world_position;
@@ -203,8 +186,13 @@ std::string ensure_shade_program(const GlFunctions& gl, Programs& programs, cons
   ShadeProgram& s = programs.shade[static_cast<std::size_t>(shade_variant(material))];
   if (s.program != 0) return {};
   const std::string defines = "#define TEXTURE_KIND " + std::to_string(static_cast<int>(material.texture.kind)) +
-                              "\n#define SPECULAR " + (material.specular > 0.0 ? "1" : "0") + "\n";
+                              "\n#define SPECULAR " + (material.specular > 0.0 ? "1" : "0") +
+                              "\n#define NOISE_PERIOD_CELLS " + std::to_string(kValueNoisePeriodCells) + ".0\n";
   std::string error;
+  if (material.texture.kind == TextureKind::value_noise && programs.noise_texture == 0) {
+    programs.noise_texture = make_noise_texture(gl, &error);
+    if (programs.noise_texture == 0) return error;
+  }
   s.program = link(gl, defines, kShadeFragmentShader, "shading", &error);
   if (s.program == 0) return error;
   auto at = [&](const char* name) { return gl.GetUniformLocation(s.program, name); };
@@ -229,6 +217,7 @@ void delete_programs(const GlFunctions& gl, Programs& programs) {
     if (s.program != 0) gl.DeleteProgram(s.program);
   }
   if (programs.id.program != 0) gl.DeleteProgram(programs.id.program);
+  if (programs.noise_texture != 0) gl.DeleteTextures(1, &programs.noise_texture);
   programs = {};
 }
 

@@ -37,6 +37,7 @@ struct IdProgram {
 struct Programs {
   std::array<ShadeProgram, 6> shade;  // by shade_variant(); built on first use
   IdProgram id;
+  GLuint noise_texture = 0;  // the baked value noise, on texture unit 0; made with the first such material
 };
 
 // Which shading variant a material needs: texture kind x (specular > 0).

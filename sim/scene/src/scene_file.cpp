@@ -151,6 +151,8 @@ class SceneReader {
     if (r.has("calibration")) h.calibration = file_path(r, "calibration", r.text("calibration", ""));
     h.backend = r.choice("backend", h.backend, {"auto", "egl-surfaceless", "egl-device", "osmesa"});
     h.render_threads = r.whole("render_threads", h.render_threads, 1, 64, "threads of the software renderer");
+    // Multisampling: edges to ~0.1 px (4), or to half a pixel (0) at about half the cost per cycle.
+    h.msaa = std::stoi(r.choice("msaa", std::to_string(h.msaa), {"0", "2", "4", "8"}));
     h.noise_sigma = r.number("noise_sigma", h.noise_sigma, {0.0, 100.0}, "Gaussian pixel noise, grey levels");
     h.blur_sigma_px = r.number("blur_sigma_px", h.blur_sigma_px, {0.0, 20.0}, "Gaussian blur, px");
     h.exposure = r.number("exposure", h.exposure, {0.01, 100.0}, "exposure gain");

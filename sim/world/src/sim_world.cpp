@@ -65,7 +65,7 @@ struct SimWorld::Impl {
   double next_cycle_s = 0.0;
   std::optional<std::uint64_t> synced_cycle;
   RenderedImage left_render, right_render;
-  cv::Mat work;
+  SensorWorkspace sensor;  // the noise bank and scratch, kept between frames
 
   std::string add_objects(const Scene& scene) {
     for (const SceneObject& o : scene.objects) {
@@ -193,6 +193,7 @@ SimWorld::Built SimWorld::build(const Scene& scene, bool render) {
     const auto backend = parse_render_backend(scene.stereo_head.backend);
     options.context.backend = backend.value_or(RenderBackend::automatic);
     options.context.llvmpipe_threads = scene.stereo_head.render_threads;
+    options.msaa_samples = scene.stereo_head.msaa;
     auto created = SceneRenderer::create(options);
     if (!created.renderer) {
       out.error = scene_name + ": <stereo_head>: no offscreen renderer: " + created.error;
@@ -323,7 +324,7 @@ std::string SimWorld::render_stereo(std::uint64_t frame_index, bool depth_and_ma
   for (auto* pair : {&impl.left_render, &impl.right_render}) {
     cv::Mat& grey = camera_index == 0 ? out.left : out.right;
     pair->grey.copyTo(grey);
-    if (auto why = apply_sensor_effects(effects, frame_index, camera_index, grey, &impl.work); !why.empty())
+    if (auto why = apply_sensor_effects(effects, frame_index, camera_index, grey, &impl.sensor); !why.empty())
       return "<stereo_head>: " + why;
     if (depth_and_mask) {
       pair->depth_m.copyTo(camera_index == 0 ? out.left_depth : out.right_depth);

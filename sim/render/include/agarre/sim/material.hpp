@@ -16,8 +16,13 @@ namespace agarre::sim {
 enum class TextureKind {
   none,
   checker,      // squares of side scale_m, pattern 0 or 1
-  value_noise,  // smooth value noise (two octaves) with cells of scale_m, pattern in [0, 1]
+  value_noise,  // smooth value noise (two octaves) with cells of scale_m, pattern in [0, 1],
+                // repeating every kValueNoisePeriodCells cells (1.9 m at the table's 3 cm)
 };
+
+// The value noise repeats after this many cells along x and y: the renderer bakes one period
+// into a mipmapped texture once instead of hashing lattice points for every fragment.
+inline constexpr int kValueNoisePeriodCells = 64;
 
 // Which coordinates the pattern is a function of: (x, y) of the world or of the mesh. The
 // pattern is planar: constant along z, so it suits the table top (world z = 0) and the top faces
@@ -32,6 +37,11 @@ struct ProceduralTexture {
   // Added to the coordinates before the pattern (a different table texture per seed).
   Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();
 };
+
+// The pattern (0..1) the renderer draws at (x, y) of the texture's frame, in metres, before the
+// texture's offset: ground truth for tests. The renderer samples value noise from a texture of
+// 16 texels per cell (linear filtering), so its image differs from this by < 1/255.
+double texture_pattern(const ProceduralTexture& texture, const Eigen::Vector2d& xy_m);
 
 struct Material {
   double albedo = 0.5;  // grey reflectance, 0..1

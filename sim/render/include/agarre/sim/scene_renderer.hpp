@@ -1,12 +1,14 @@
 // The offscreen renderer of the simulated stereo head (issue 7 "Stereo head", thesis §4.1): a set
 // of triangle meshes with poses, materials and ground-truth mask ids, rendered for a pinhole
 // camera given by vision::CameraIntrinsics (no distortion) and its pose into
-//   - a grey image, CV_8UC1, anti-aliased (4x multisampling: edges are located to a sub-pixel);
+//   - a grey image, CV_8UC1, anti-aliased with msaa_samples (4: edges located to ~0.1 px; 0: a pixel
+//     shows the surface at its centre, edges within half a pixel, at half the cost);
 //   - optionally depth, CV_32FC1, metres along the optical axis (the camera's Z), 0 where no
 //     surface is seen;
 //   - optionally a mask, CV_16UC1, the mask id of the mesh seen at each pixel centre (no
 //     anti-aliasing), 0 where no surface is seen.
-// A stereo pair is two renders with the two cameras (render_stereo binds the context once).
+// A stereo pair is two renders with the two cameras; render_stereo binds the context once and draws
+// both views before reading either back (llvmpipe's threads rasterise one while the other is set up).
 // A world point projects onto the pixel of vision::project() (render_projection.hpp).
 //
 // Thread safety: every member function may be called from any thread; calls are serialised by

@@ -62,6 +62,10 @@ struct SceneStereoHead {
   std::filesystem::path calibration;  // empty: the simulated head (sim_stereo_head.xml)
   std::string backend = "auto";       // auto | egl-surfaceless | egl-device | osmesa
   int render_threads = 2;             // llvmpipe threads (LP_NUM_THREADS)
+  // Samples per pixel of the grey images. 0 (no anti-aliasing; edges within 0.52 px, 0.19 px on
+  // average) costs half of 4 (edges within 0.3 px, 0.1 on average): 8.5 vs 16.3 ms CPU per 40 ms
+  // cycle of the default scene (report_render_speed.md).
+  int msaa = 0;
   double noise_sigma = 1.0;           // grey levels
   double blur_sigma_px = 0.0;
   double exposure = 1.0;              // gain
