@@ -45,6 +45,11 @@ if(TARGET agarre::sim_world)
   add_subdirectory(sim)
 endif()
 
+# The grasp campaign (issue 8): agarre-campaign, thesis grasp against the baselines.
+if(TARGET agarre::sim_world AND TARGET agarre_mission AND NOT TARGET agarre::campaign_core)  # else added by tests/campaign
+  add_subdirectory(campaign)
+endif()
+
 # Hot swap (issue 9): set/swap/reload latency and a 25 Hz timeline with swaps.
 agarre_add_benchmark(agarre_bench_hot_swap hot_swap_bench.cpp)
 target_link_libraries(agarre_bench_hot_swap PRIVATE spdlog::spdlog)  # to quieten the per-swap log lines

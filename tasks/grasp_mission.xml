@@ -6,10 +6,11 @@
      recoveries of sequencing.grasp_mission (re-acquire, re-position, reopen-retreat-retry, safe
      stop). The behaviors are behaviors/grasp_mission.xml; this file adds the simulated robot,
      binds the sequencer's states and events, and logs.
-       agarre run tasks/grasp_mission.xml --out out/mission && agarre report out/mission
+     Run it with the option out (agarre run tasks/grasp_mission.xml, option out=out/mission), then
+     agarre report out/mission: see docs/mission.md. (XML comments cannot hold two hyphens.)
      Leaves ${out}/series.csv (tcp, errors, velocity screw, object pose, grasp point targets,
-     contacts, states), ${out}/mission.avi (the annotated stereo views) and, with --out, the run
-     report ${out}/report.json; ${out} is --out's folder, out/grasp_mission without it.
+     contacts, states), ${out}/mission.avi (the annotated stereo views) and, with the out option,
+     the run report ${out}/report.json; ${out} is that folder, out/grasp_mission without it.
      The grasp is tracked with the B-spline translation (translation="bspline" below): with the
      moments the tracked grasp points wander by about 10 px along the object here and the law
      never settles (docs in /work/notes/report_mission.md).

@@ -3,4 +3,5 @@
 # default mission (data/, scripts/make_sim_landmark.sh); the report of a run (report/: plots, HTML).
 add_subdirectory(motion)
 add_subdirectory(components)
+add_subdirectory(baselines)  # the grasp campaign's baseline grasps (naive, antipodal)
 add_subdirectory(report)

@@ -13,6 +13,6 @@
   <light direction="-0.3 0.2 1" intensity="0.75" ambient="0.3"/>
   <robot mode="floating" start_tcp_m="0.45 0 0.15" start_yaw_rad="0"/>
   <gripper start_opening_m="0.09" max_force_n="6"/>
-  <stereo_head calibration="../../vision/camera/data/sim_stereo_head.xml" noise_sigma="0"/>
+  <stereo_head calibration="../../vision/camera/data/sim_stereo_head.xml" noise_sigma="0" msaa="4"/>
   <object file="landmark_template.xml" x_m="0.45" y_m="-0.005" yaw_rad="0" grey="0.85"/>
 </scene>

@@ -1,0 +1,14 @@
+# The grasp campaign (issue 8): agarre-campaign runs many grasp missions as child processes of
+# `agarre run` and summarizes them. The pure parts (mission lists, shards, scene files, reports,
+# intervals, summaries) are a library tested in tests/campaign.
+agarre_add_algorithm_library(agarre_campaign_core ALIAS campaign_core
+  SOURCES
+  src/plan.cpp
+  src/scene_writer.cpp
+  src/results.cpp
+  src/runner.cpp
+  PUBLIC nlohmann_json::nlohmann_json)
+
+add_executable(agarre-campaign main.cpp)
+target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core CLI11::CLI11)
+agarre_set_warnings(agarre-campaign)

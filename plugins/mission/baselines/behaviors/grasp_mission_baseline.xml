@@ -1,0 +1,90 @@
+<?xml version="1.0"?>
+<!-- behaviors/grasp_mission.xml with the approach of grasp_approach_baseline.xml (a baseline
+     grasp, param method: naive or antipodal), for the grasp campaign (issue 8). Keep the two
+     files in step: only the approach's file and the exported method differ. -->
+<behavior name="grasp_mission_baseline" doc="The grasp mission with a baseline grasp in the approach (grasp_approach_baseline.xml).">
+  <input name="left_object" to="pre.left_object approach.left_object" doc="The object selected in the left image"/>
+  <input name="right_object" to="pre.right_object approach.right_object" doc="The object selected in the right image"/>
+  <input name="tcp_pose" to="pre.tcp_pose close.tcp_pose lift.tcp_pose backoff.tcp_pose reopen.tcp_pose retreat.tcp_pose halt.tcp_pose guard.tcp_pose"
+         doc="The tool pose [x y z qx qy qz qw] in the world (connect with delay=1: the arm's own output)"/>
+  <input name="view_pose" to="close.view_pose" doc="The tool pose, delay=1 (the pose the last grasp points were seen from)"/>
+  <input name="holding" to="close.holding lift.holding" doc="Both fingers press the object (sim.finger_contacts)"/>
+  <input name="table_contact" to="close.table_contact guard.table_contact" doc="A finger touches the table"/>
+  <input name="touched" to="lift.touched" doc="Name of the object held"/>
+  <input name="width_m" to="close.width_m" doc="The gripper's opening (sim.gripper's width_m)"/>
+  <output name="velocity" from="guard.velocity" doc="The screw for the arm [vx vy vz wx wy wz] in the end-effector frame"/>
+  <output name="gripper" from="gripper_command.out" doc="The gripper's command"/>
+  <output name="gripper_width_m" from="close.gripper_width_m" doc="The opening for the 'width' command"/>
+  <output name="points" from="approach.points" doc="The approach's 3D grasp points (left camera frame); connect to view the last estimate"/>
+  <output name="max_error_px" from="approach.max_error_px" doc="The control law's largest grasp point error"/>
+  <output name="error" from="approach.error" doc="Grasp points minus targets, px"/>
+  <output name="law_status" from="approach.law_status" doc="The control law's status"/>
+  <output name="tracking_status" from="approach.tracking_status" doc="The grasp tracker's status"/>
+  <output name="left_grasp" from="approach.left_grasp" doc="The grasp tracked on the left image"/>
+  <output name="right_grasp" from="approach.right_grasp" doc="The grasp on the right image"/>
+  <output name="left_target" from="approach.left_target" doc="Target grasp points in the left image"/>
+  <output name="right_target" from="approach.right_target" doc="Target grasp points in the right image"/>
+  <output name="gate_status" from="approach.gate_status" doc="The stereo gate's status"/>
+  <output name="guard_status" from="guard.status" doc="The safety guard's status"/>
+  <output name="close_status" from="close.status" doc="The final close's phase"/>
+  <output name="lift_status" from="lift.status" doc="Lift and verify's status"/>
+  <output name="pre_status" from="pre.status" doc="Pre-position's status"/>
+  <param name="translation" to="approach.translation" doc="moments, homography or bspline"/>
+  <param name="dof" to="approach.dof" doc="4 or 6"/>
+  <param name="landmark" to="approach.landmark" doc="Landmark file"/>
+  <param name="method" to="approach.method" doc="The baseline: naive or antipodal"/>
+  <param name="approach_height_m" to="pre.approach_height_m" doc="tcp height above the table after pre-positioning"/>
+
+  <!-- The object into view of both cameras, roughly centred (exact centring brings no benefit:
+       the approach moves it anyway). -->
+  <component id="pre" type="mission.pre_position">
+    <param name="approach_height_m" value="0.28"/>
+    <param name="tolerance_px" value="120"/>
+  </component>
+  <behavior id="approach" file="grasp_approach_baseline.xml"/>
+  <component id="close" type="mission.final_close"/>
+  <connect from="approach.points" to="close.points" delay="1"/>
+  <component id="lift" type="mission.lift_verify"/>
+  <component id="backoff" type="mission.retreat">  <!-- re_acquire, re_position: rise and look again -->
+    <param name="rise_m" value="0.06"/>
+    <param name="gripper" value="none"/>
+    <param name="wait_s" value="0"/>
+  </component>
+  <component id="reopen" type="mission.retreat">   <!-- let the object go -->
+    <param name="rise_m" value="0"/>
+    <param name="wait_s" value="0.8"/>
+  </component>
+  <component id="retreat" type="mission.retreat">  <!-- rise with the fingers open before a retry -->
+    <param name="rise_m" value="0.10"/>
+  </component>
+  <component id="halt" type="mission.retreat">     <!-- safe stop: zero velocity, gripper open -->
+    <param name="rise_m" value="0"/>
+  </component>
+
+  <component id="motion" type="sequencing.arbiter">
+    <param name="policy" value="priority"/>
+    <param name="order" value="0 1 2 3"/>
+  </component>
+  <connect from="pre.velocity" to="motion.in0"/>
+  <connect from="approach.velocity" to="motion.in1"/>
+  <connect from="close.velocity" to="motion.in2"/>
+  <connect from="lift.velocity" to="motion.in3"/>
+  <component id="recovery" type="sequencing.arbiter">
+    <param name="policy" value="priority"/>
+    <param name="order" value="3 1 2 0"/>  <!-- the safe stop first: it suppresses every other motion -->
+  </component>
+  <connect from="motion.out" to="recovery.in0"/>
+  <connect from="backoff.velocity" to="recovery.in1"/>
+  <connect from="retreat.velocity" to="recovery.in2"/>
+  <connect from="halt.velocity" to="recovery.in3"/>
+
+  <component id="guard" type="mission.safety_guard"/>
+  <connect from="recovery.out" to="guard.command"/>
+  <connect from="approach.law_status" to="guard.approach_status"/>
+
+  <component id="gripper_command" type="mission.select_command"/>
+  <connect from="halt.gripper" to="gripper_command.in0"/>
+  <connect from="close.gripper" to="gripper_command.in1"/>
+  <connect from="reopen.gripper" to="gripper_command.in2"/>
+  <connect from="retreat.gripper" to="gripper_command.in3"/>
+</behavior>

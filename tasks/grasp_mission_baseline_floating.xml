@@ -1,0 +1,108 @@
+<?xml version="1.0"?>
+<!-- tasks/grasp_mission_floating.xml with a baseline grasp instead of the thesis's grasp search
+     and tracking (issue 8, the grasp campaign; plugin agarre_baseline):
+       agarre run tasks/grasp_mission_baseline_floating.xml, option set mission.method=antipodal
+     method: naive (across the minimum-inertia axis at the centroid) or antipodal (force-closure
+     sampler). Everything else as tasks/grasp_mission_floating.xml; keep the two in step. -->
+<task name="grasp_mission_baseline_floating" doc="The floating-gripper grasp mission with a baseline grasp (naive or antipodal) instead of the thesis's.">
+  <clock mode="lockstep" period="0.04" source="sim"/>
+  <run cycles="3000"/>
+
+  <component id="sim" type="sim.world">
+    <param name="scene" value="sim/scenes/floating.xml"/>
+  </component>
+  <component id="head" type="sim.stereo_head"/>
+  <component id="arm" type="sim.arm"/>
+  <component id="gripper" type="sim.gripper"/>
+  <component id="contacts" type="sim.finger_contacts"/>
+  <component id="truth" type="sim.ground_truth"/>
+
+  <behavior id="left_perception" file="../behaviors/primary_perception.xml">
+    <param name="polarity" value="light_objects"/>
+    <param name="exclude_touching_border" value="true"/>
+    <param name="min_object_area" value="400"/>
+  </behavior>
+  <behavior id="right_perception" file="../behaviors/primary_perception.xml">
+    <param name="polarity" value="light_objects"/>
+    <param name="exclude_touching_border" value="true"/>
+    <param name="min_object_area" value="400"/>
+  </behavior>
+  <connect from="head.left" to="left_perception.image"/>
+  <connect from="head.right" to="right_perception.image"/>
+  <behavior id="mission" file="../plugins/mission/baselines/behaviors/grasp_mission_baseline.xml">
+    <param name="method" value="naive"/>
+    <param name="translation" value="bspline"/>
+  </behavior>
+  <connect from="left_perception.object" to="mission.left_object"/>
+  <connect from="right_perception.object" to="mission.right_object"/>
+  <connect from="arm.tcp_pose" to="mission.tcp_pose" delay="1"/>
+  <connect from="arm.tcp_pose" to="mission.view_pose" delay="1"/>
+  <connect from="contacts.holding" to="mission.holding"/>
+  <connect from="contacts.table_contact" to="mission.table_contact"/>
+  <connect from="contacts.touched" to="mission.touched"/>
+  <connect from="gripper.width_m" to="mission.width_m" delay="1"/>
+  <connect from="mission.velocity" to="arm.velocity"/>
+  <connect from="mission.gripper" to="gripper.command"/>
+  <connect from="mission.gripper_width_m" to="gripper.width_m"/>
+
+  <sequencer name="sequencer" type="sequencing.grasp_mission">
+    <param name="max_retries" value="2"/>
+    <state name="pre_position" behaviors="mission/pre left_perception right_perception" timeout_s="40"/>
+    <state name="grasp_approach" behaviors="mission/approach left_perception right_perception" timeout_s="40"/>
+    <state name="final_close" behaviors="mission/close" timeout_s="25"/>
+    <state name="lift_verify" behaviors="mission/lift" timeout_s="15"/>
+    <state name="re_acquire" behaviors="mission/backoff" timeout_s="10"/>
+    <state name="re_position" behaviors="mission/backoff" timeout_s="10"/>
+    <state name="reopen" behaviors="mission/reopen" timeout_s="5"/>
+    <state name="retreat" behaviors="mission/retreat" timeout_s="10"/>
+    <state name="safe_stop" behaviors="mission/halt"/>
+    <event name="positioned" signal="mission/pre:positioned"/>
+    <event name="converged" signal="mission/approach/law:converged"/>
+    <event name="lost" signal="mission/approach/law:lost mission/guard:left_view"/>
+    <event name="infeasible" signal="mission/approach/law:infeasible"/>
+    <event name="grasped" signal="mission/close:grasped"/>
+    <event name="contact_lost" signal="mission/close:missed"/>
+    <event name="slipped" signal="mission/lift:slipped"/>
+    <event name="verified" signal="mission/lift:verified"/>
+    <event name="backed_off" signal="mission/backoff:finished"/>
+    <event name="repositioned" signal="mission/backoff:finished"/>
+    <event name="opened" signal="mission/reopen:finished"/>
+    <event name="retreated" signal="mission/retreat:finished"/>
+    <event name="stopped" signal="mission/halt:finished"/>
+    <event name="fault" signal="mission/guard:outside_workspace"/>
+  </sequencer>
+
+  <component id="series" type="mission.csv_log">
+    <param name="file" value="out/grasp_mission_baseline_floating/series.csv"/>
+    <param name="names" value="tcp error velocity object left_force right_force max_error_px width law phase"/>
+    <param name="sizes" value="7 8 6 7"/>
+  </component>
+  <connect from="arm.tcp_pose" to="series.v0"/>
+  <connect from="mission.error" to="series.v1"/>
+  <connect from="mission.velocity" to="series.v2"/>
+  <connect from="truth.object_pose" to="series.v3"/>
+  <connect from="contacts.left_force_n" to="series.s0"/>
+  <connect from="contacts.right_force_n" to="series.s1"/>
+  <connect from="mission.max_error_px" to="series.s2"/>
+  <connect from="gripper.width_m" to="series.s3"/>
+  <connect from="mission.law_status" to="series.t0"/>
+  <connect from="mission.close_status" to="series.t1"/>
+
+  <component id="left_view" type="grasp.annotate"/>
+  <component id="right_view" type="grasp.annotate"/>
+  <connect from="head.left" to="left_view.image"/>
+  <connect from="mission.left_grasp" to="left_view.grasp"/>
+  <connect from="mission.tracking_status" to="left_view.status"/>
+  <connect from="head.right" to="right_view.image"/>
+  <connect from="mission.right_grasp" to="right_view.grasp"/>
+  <connect from="mission.law_status" to="right_view.status"/>
+  <component id="stereo_view" type="vision.side_by_side"/>
+  <connect from="left_view.image" to="stereo_view.left"/>
+  <connect from="right_view.image" to="stereo_view.right"/>
+  <component id="video" type="vision.frame_writer">
+    <param name="video" value="out/grasp_mission_baseline_floating/mission.avi"/>
+    <param name="fps" value="25"/>
+    <param name="window" value="off"/>
+  </component>
+  <connect from="stereo_view.image" to="video.image"/>
+</task>
