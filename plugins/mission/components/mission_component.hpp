@@ -29,6 +29,16 @@ class VisitTracker {
   std::optional<std::uint64_t> last_;
 };
 
+// The tool pose from a `tcp_pose` input ([x y z qx qy qz qw], sim.arm's output), or nullopt after
+// writing why not to `status`.
+inline std::optional<Eigen::Isometry3d> read_tcp_pose(const Input<std::vector<double>>& tcp_pose,
+                                                       Output<std::string>& status) {
+  const std::vector<double>* in = tcp_pose.get();
+  auto pose = in ? pose_from_vector(*in) : std::nullopt;
+  if (!pose) status.write() = "no_pose: the tcp_pose input is absent or not a pose [x y z qx qy qz qw]";
+  return pose;
+}
+
 inline std::string millimetres(double metres) { return std::to_string(static_cast<long>(std::lround(metres * 1e3))) + " mm"; }
 
 }  // namespace agarre::mission

@@ -52,12 +52,8 @@ class PrePosition final : public Component {
   }
 
   void step(const StepContext& ctx) override {
-    const std::vector<double>* pose_in = tcp_pose_.get();
-    const auto pose = pose_in ? pose_from_vector(*pose_in) : std::nullopt;
-    if (!pose) {
-      status_.write() = "no_pose: the tcp_pose input is absent or not a pose [x y z qx qy qz qw]";
-      return;
-    }
+    const auto pose = read_tcp_pose(tcp_pose_, status_);
+    if (!pose) return;
     if (visit_.begin(ctx.cycle())) {
       settled_ = 0;
       raised_ = false;
