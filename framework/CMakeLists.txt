@@ -28,7 +28,8 @@ target_include_directories(agarre_framework PUBLIC
 target_compile_features(agarre_framework PUBLIC cxx_std_20)
 # Boost.DLL on std::filesystem: no boost_filesystem link dependency (PLATFORM_NOTES).
 target_compile_definitions(agarre_framework PRIVATE BOOST_DLL_USE_STD_FS
-  AGARRE_INSTALL_PLUGIN_DIR_ABS="${CMAKE_INSTALL_FULL_LIBDIR}/agarre/plugins")
+  AGARRE_INSTALL_PLUGIN_DIR_ABS="${CMAKE_INSTALL_FULL_LIBDIR}/agarre/plugins"
+  AGARRE_PLUGIN_DIR_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/agarre/plugins")
 target_link_libraries(agarre_framework
   PUBLIC Boost::headers opencv_core Threads::Threads
   PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json spdlog::spdlog ${CMAKE_DL_LIBS})
@@ -38,8 +39,7 @@ add_executable(agarre
   cli/main.cpp
   cli/commands.cpp
 )
-target_compile_definitions(agarre PRIVATE BOOST_DLL_USE_STD_FS
-  AGARRE_PLUGIN_DIR_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/agarre/plugins")
+target_compile_definitions(agarre PRIVATE BOOST_DLL_USE_STD_FS)
 target_link_libraries(agarre PRIVATE agarre::framework CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 agarre_set_warnings(agarre)
 set_target_properties(agarre PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

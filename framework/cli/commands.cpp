@@ -42,10 +42,8 @@ void setup_logging(const CommonOptions& c) {
 // (works in the build tree and in an install prefix alike).
 void add_paths(PluginHost& host, const CommonOptions& c) {
   for (const auto& p : c.plugin_paths) host.add_search_path(p);
-  host.add_environment_and_default_paths();
-  const auto bin = boost::dll::program_location().parent_path();
-  host.add_search_path(std::filesystem::path(bin.string()) / AGARRE_PLUGIN_DIR_FROM_BIN);
-  host.add_search_path(std::filesystem::path(bin.string()) / "../lib/agarre/plugins");
+  host.add_environment_paths();
+  host.add_program_paths(boost::dll::program_location().parent_path().string());
 }
 
 void print(const Diagnostics& d) {
@@ -330,7 +328,10 @@ int plugins_command(const CommonOptions& common, bool verbose) {
     for (const auto& p : host.search_paths()) std::cout << "  " << p.string() << "\n";
     std::cout << "libraries:\n";
     for (const auto& l : host.libraries())
-      std::cout << "  " << l.path.string() << (l.loaded ? "  ok (" + l.package + " " + l.library_version + ")" : "  NOT LOADED: " + l.error)
+      std::cout << "  " << l.path.string()
+                << (l.loaded                   ? "  ok (" + l.package + " " + l.library_version + ")"
+                    : !l.shadowed_by.empty() ? "  shadowed by " + l.shadowed_by.string()
+                                             : "  NOT LOADED: " + l.error)
                 << "\n";
   } else if (!host.failed_libraries().empty()) {
     std::cerr << host.failed_libraries().size() << " librar(y/ies) failed to load; run 'agarre plugins -v' to see why\n";

@@ -80,18 +80,31 @@ void PluginHost::add_search_path(const fs::path& dir) {
   if (std::find(search_paths_.begin(), search_paths_.end(), p) == search_paths_.end()) search_paths_.push_back(p);
 }
 
-void PluginHost::add_environment_and_default_paths() {
-  if (const char* env = std::getenv("AGARRE_PLUGIN_PATH")) {
-    std::string s = env;
-    std::size_t start = 0;
-    while (start <= s.size()) {
-      const auto end = s.find(':', start);
-      const auto item = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
-      if (!item.empty()) add_search_path(item);
-      if (end == std::string::npos) break;
-      start = end + 1;
-    }
+void PluginHost::add_environment_paths() {
+  const char* env = std::getenv("AGARRE_PLUGIN_PATH");
+  if (env == nullptr) return;
+  const std::string s = env;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const auto end = s.find(':', start);
+    const auto item = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!item.empty()) add_search_path(item);
+    if (end == std::string::npos) break;
+    start = end + 1;
   }
+}
+
+void PluginHost::add_program_paths(const fs::path& program_dir) {
+  // The build tree's folder is lib/, an install prefix's the GNU library folder (lib/<triplet>
+  // under /usr on Debian).
+  bool found = false;
+  for (const fs::path beside : {program_dir / AGARRE_PLUGIN_DIR_FROM_BIN, program_dir / "../lib/agarre/plugins"}) {
+    std::error_code ec;
+    if (!fs::is_directory(beside, ec)) continue;
+    add_search_path(beside);
+    found = true;
+  }
+  if (found) return;
 #ifdef AGARRE_INSTALL_PLUGIN_DIR_ABS
   add_search_path(AGARRE_INSTALL_PLUGIN_DIR_ABS);
 #endif
@@ -114,6 +127,14 @@ void PluginHost::discover(Diagnostics& diags) {
     for (const auto& f : files) {
       const bool known = std::any_of(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == f; });
       if (known) continue;
+      const auto earlier = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) {
+        return r.loaded && r.path.filename() == f.filename();
+      });
+      if (earlier != libraries_.end()) {
+        LibraryRecord shadowed{f, false, {}, {}, {}, {}, earlier->path};
+        libraries_.push_back(std::move(shadowed));
+        continue;
+      }
       // A partly loaded library is loaded: its good types are usable.
       if (auto why = load_library(f))
         diags.warning({f.string(), 0}, why->rfind("partly loaded: ", 0) == 0 ? "plugin library " + *why

@@ -47,6 +47,9 @@ struct LibraryRecord {
   std::string package;
   std::string library_version;
   std::vector<std::string> types;
+  // A library of the same file name earlier on the search path is used instead (an overlay
+  // folder in AGARRE_PLUGIN_PATH over the built-in plugins): not loaded, and not a failure.
+  std::filesystem::path shadowed_by;
 };
 
 // A rebuilt library loaded beside the one in use, not registered yet (PluginHost::stage_library).
@@ -67,10 +70,16 @@ class PluginHost {
   PluginHost& operator=(const PluginHost&) = delete;
   ~PluginHost();
 
-  // Directories searched for plugin libraries (*.so), in the order added.
+  // Directories searched for plugin libraries (*.so), in the order added. Like PATH, the first
+  // library of a file name wins: the same name in a later folder is shadowed, quietly.
   void add_search_path(const std::filesystem::path& dir);
-  // AGARRE_PLUGIN_PATH (colon-separated) and the install prefix's plugin folder.
-  void add_environment_and_default_paths();
+  // AGARRE_PLUGIN_PATH (colon-separated).
+  void add_environment_paths();
+  // The plugin folder of the program in `program_dir` (its ../lib/agarre/plugins, which is
+  // there in a build tree and in an install prefix alike); the install prefix's plugin folder
+  // only when the program has none, so a build tree never loads another build's installed
+  // plugins (a sanitizer build beside an installed release build, say).
+  void add_program_paths(const std::filesystem::path& program_dir);
   const std::vector<std::filesystem::path>& search_paths() const { return search_paths_; }
   bool on_search_path(const std::filesystem::path& file) const;
 
