@@ -98,7 +98,7 @@ void PluginHost::add_program_paths(const fs::path& program_dir) {
   // The build tree's folder is lib/, an install prefix's the GNU library folder (lib/<triplet>
   // under /usr on Debian).
   bool found = false;
-  for (const fs::path beside : {program_dir / AGARRE_PLUGIN_DIR_FROM_BIN, program_dir / "../lib/agarre/plugins"}) {
+  for (const fs::path& beside : {program_dir / AGARRE_PLUGIN_DIR_FROM_BIN, program_dir / "../lib/agarre/plugins"}) {
     std::error_code ec;
     if (!fs::is_directory(beside, ec)) continue;
     add_search_path(beside);
@@ -172,7 +172,7 @@ std::optional<std::string> PluginHost::open_library(const fs::path& disk_file, c
   }
   if (info == nullptr) return std::string("its plugin entry returned no plugin description");
 
-  record = LibraryRecord{file, true, {}, info->package, info->library_version, {}};
+  record = LibraryRecord{file, true, {}, info->package, info->library_version, {}, {}};
   std::vector<std::string> problems;
   for (const auto& f : info->components) {
     // A type of the library being reloaded is no conflict: the new build replaces it.
@@ -202,7 +202,7 @@ std::optional<std::string> PluginHost::load_library(const fs::path& file_in, boo
   const fs::path file = fs::weakly_canonical(file_in, ec);
   const auto refuse = [&](std::string why) -> std::optional<std::string> {
     auto it = std::find_if(libraries_.begin(), libraries_.end(), [&](const LibraryRecord& r) { return r.path == file; });
-    if (it == libraries_.end()) it = libraries_.insert(libraries_.end(), LibraryRecord{file, false, {}, {}, {}, {}});
+    if (it == libraries_.end()) it = libraries_.insert(libraries_.end(), LibraryRecord{file, false, {}, {}, {}, {}, {}});
     it->loaded = false;
     it->error = why;
     return why;
