@@ -16,17 +16,23 @@
   <component id="truth" type="sim.ground_truth"/>
 
   <behavior id="left_perception" file="../behaviors/primary_perception.xml">
+    <param name="criterion" value="closest"/>
     <param name="polarity" value="light_objects"/>
     <param name="exclude_touching_border" value="true"/>
     <param name="min_object_area" value="400"/>
   </behavior>
   <behavior id="right_perception" file="../behaviors/primary_perception.xml">
+    <param name="criterion" value="closest"/>
     <param name="polarity" value="light_objects"/>
     <param name="exclude_touching_border" value="true"/>
     <param name="min_object_area" value="400"/>
   </behavior>
   <connect from="head.left" to="left_perception.image"/>
   <connect from="head.right" to="right_perception.image"/>
+  <!-- Each image keeps to the object it selected: closest to its own last centroid (the image
+       centre at first), not the largest, which a distractor may be. -->
+  <connect from="left_perception.centroid" to="left_perception.reference" delay="1"/>
+  <connect from="right_perception.centroid" to="right_perception.reference" delay="1"/>
   <behavior id="mission" file="../behaviors/grasp_mission.xml">
     <param name="translation" value="moments"/>
   </behavior>

@@ -9,6 +9,12 @@ agarre_add_algorithm_library(agarre_campaign_core ALIAS campaign_core
   src/runner.cpp
   PUBLIC nlohmann_json::nlohmann_json)
 
+# The campaign's figure, on the mission report's charts (OpenCV).
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+agarre_add_algorithm_library(agarre_campaign_figure ALIAS campaign_figure
+  SOURCES src/campaign_figure.cpp
+  PUBLIC agarre::campaign_core agarre::mission_report opencv_core)
+
 add_executable(agarre-campaign main.cpp)
-target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core CLI11::CLI11)
+target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core agarre::campaign_figure opencv_imgcodecs CLI11::CLI11)
 agarre_set_warnings(agarre-campaign)

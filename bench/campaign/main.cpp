@@ -3,7 +3,7 @@
 // and reports the success rate with a 95 % Wilson interval per object and overall, the failure
 // reasons and the time per mission, the thesis's grasp beside the two baselines (naive and
 // antipodal, plugins/mission/baselines) run on the same scenes and seeds. docs: see
-// /work/notes/doc_campaign.md (to become docs/campaign.md).
+// docs/campaign.md.
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,7 +16,9 @@
 #include <thread>
 
 #include <CLI/CLI.hpp>
+#include <opencv2/imgcodecs.hpp>
 
+#include "agarre/campaign/campaign_figure.hpp"
 #include "agarre/campaign/plan.hpp"
 #include "agarre/campaign/results.hpp"
 #include "agarre/campaign/runner.hpp"
@@ -288,6 +290,12 @@ int main(int argc, char** argv) {
     std::cerr << "agarre-campaign: cannot write the results in " << out << "\n";
     return 1;
   }
-  std::printf("\n%s\nresults: %s\n", markdown.c_str(), (out / (stem + ".csv")).c_str());
+  const fs::path figure = out / (stem + ".png");
+  const std::string title = "Grasp campaign: " + std::to_string(results.size()) + " missions (" + o.robot + ", perturbations " + o.perturb + ")";
+  if (!cv::imwrite(figure.string(), campaign_figure(title, summary, results, spec.methods))) {
+    std::cerr << "agarre-campaign: cannot write the figure " << figure << "\n";
+    return 1;
+  }
+  std::printf("\n%s\nresults: %s, figure: %s\n", markdown.c_str(), (out / (stem + ".csv")).c_str(), figure.c_str());
   return 0;
 }

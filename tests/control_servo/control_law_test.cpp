@@ -170,6 +170,34 @@ TEST_CASE("converged after the configured cycles below the threshold, diverging 
   CHECK_FALSE(law.output().command.isZero());  // a signal: the command is still given
 }
 
+TEST_CASE("settled: an error that stops decreasing above the threshold converges once below settled_error_px") {
+  ControlLawParams p = plain(DofMode::four);
+  p.convergence.converged_error_px = 0.5;
+  p.convergence.settled_cycles = 6;
+  p.convergence.settled_improvement_px = 0.5;
+  const ServoTarget target = testing::scene_target(calib(), calib(), 2);
+  // A pose the law is not allowed to leave: the error floor of an unreachable target.
+  const ServoFeatures stuck = plant_at(testing::pose_offset(0.002, 0, 0, 0, 0, 0)).observe(2);
+
+  ControlLaw off(calib(), p);  // settled_error_px = 0: never converged on a floor
+  for (int i = 0; i < 20; ++i) CHECK(off.step(stuck, target).status == ServoStatus::running);
+  const double floor_px = off.output().max_error_px;
+  REQUIRE(floor_px > 1.0);
+
+  p.convergence.settled_error_px = floor_px + 1.0;
+  ControlLaw on(calib(), p);
+  int cycles = 0;
+  while (on.step(stuck, target).status == ServoStatus::running && cycles < 20) ++cycles;
+  CHECK(on.output().status == ServoStatus::converged);
+  CHECK(cycles == 6);  // the first cycle sets the best error, then 6 without improvement
+  CHECK_THAT(on.output().reason, Contains("settled"));
+
+  // Above settled_error_px a floor is no convergence.
+  p.convergence.settled_error_px = floor_px - 0.5;
+  ControlLaw above(calib(), p);
+  for (int i = 0; i < 20; ++i) CHECK(above.step(stuck, target).status == ServoStatus::running);
+}
+
 TEST_CASE("speed and acceleration limits scale the screw without turning it") {
   const ServoTarget target = testing::scene_target(calib(), calib(), 2);
   const ServoFeatures far = plant_at(testing::pose_offset(0.02, -0.015, 0.02, 0, 0, 15)).observe(2);

@@ -67,7 +67,7 @@ TEST_CASE("the grasp plan centres the tool on the grasp, along the grasp line, a
   REQUIRE(plan.ok());
   CHECK(plan.grasp_width_m == Approx(0.04));
   CHECK(plan.opening_m == Approx(0.05));
-  CHECK((plan.at_grasp.translation() - Eigen::Vector3d(0.5 * (a + b).x(), 0.5 * (a + b).y(), 0.004)).norm() < 1e-12);
+  CHECK((plan.at_grasp.translation() - Eigen::Vector3d(0.5 * (a + b).x(), 0.5 * (a + b).y(), 0.0025)).norm() < 1e-12);
   CHECK(plan.above.translation().z() == Approx(0.040));
   CHECK(tool_yaw(plan.at_grasp) == Approx(0.5236).margin(1e-9));
   // X_e (the closing direction) along the grasp line.
@@ -80,8 +80,12 @@ TEST_CASE("the grasp plan turns the least of the two opposite yaws") {
   REQUIRE(plan.ok());
   CHECK(tool_yaw(plan.at_grasp) == Approx(0.0).margin(1e-12));
   const GraspPlan turned = plan_grasp(a, b, 2.0, {});
-  // A 3 mm object: the fingertips at mid-thickness, below the 4 mm fingertip height.
-  CHECK(plan.at_grasp.translation().z() == Approx(0.0015));
+  // A 3 mm object: the fingertips at their height above the table, whatever the estimated top.
+  CHECK(plan.at_grasp.translation().z() == Approx(0.0025));
+  const GraspPlan below = plan_grasp({0.4, 0, -0.003}, {0.44, 0, -0.002}, 0.0, {});
+  REQUIRE(below.ok());  // a thin object whose top the stereo puts 2.5 mm under the table
+  CHECK(below.at_grasp.translation().z() == Approx(0.0025));
+  CHECK(below.above.translation().z() > 0.03);
   CHECK(std::abs(tool_yaw(turned.at_grasp)) == Approx(std::numbers::pi));
 }
 
@@ -89,7 +93,7 @@ TEST_CASE("the grasp plan refuses what the gripper cannot do, saying why") {
   const Eigen::Vector3d a(0.4, 0.0, 0.003);
   CHECK_THAT(plan_grasp(a, a + Eigen::Vector3d(0.099, 0, 0), 0.0, {}).error, Catch::Contains("more than the gripper"));
   CHECK_THAT(plan_grasp(a, a, 0.0, {}).error, Catch::Contains("coincide"));
-  CHECK_THAT(plan_grasp({0.4, 0, 0.0005}, {0.44, 0, 0.0005}, 0.0, {}).error, Catch::Contains("too low to grasp"));
+  CHECK_THAT(plan_grasp({0.4, 0, -0.03}, {0.44, 0, -0.03}, 0.0, {}).error, Catch::Contains("below the table"));
   CHECK_THAT(plan_grasp({0.4, 0, NAN}, {0.44, 0, 0.01}, 0.0, {}).error, Catch::Contains("not finite"));
 }
 
@@ -113,6 +117,18 @@ TEST_CASE("the workspace guard removes only the motion that leaves the box or pu
   Screw up = s;
   up(2) = -0.03;
   CHECK_FALSE(guard_workspace(up, tool_down({0.5, 0.0, 0.001}, 0.0), box, false).clipped);
+  // With the period: inside, the motion that would cross the face within one period is slowed to
+  // end on it; a millimetre's lag outside is within the tolerance, not outside.
+  Workspace tolerant = box;
+  tolerant.outside_tolerance_m = 0.001;
+  g = guard_workspace(s, tool_down({0.5, 0.0, 0.0025}, 0.0), tolerant, false, 0.04);
+  CHECK_FALSE(g.outside);
+  CHECK(g.clipped);
+  CHECK(g.command(2) == Approx((0.0025 - 0.002) / 0.04));  // e +z is world -z
+  CHECK_THAT(g.reason, Catch::Contains("nearing"));
+  CHECK_FALSE(guard_workspace(s, tool_down({0.5, 0.0, 0.0015}, 0.0), tolerant, false, 0.04).outside);
+  CHECK(guard_workspace(s, tool_down({0.5, 0.0, 0.0005}, 0.0), tolerant, false, 0.04).outside);
+  CHECK_FALSE(guard_workspace(s, inside, tolerant, false, 0.04).clipped);
   // Table contact inside the box: no downward motion.
   g = guard_workspace(s, inside, box, true);
   CHECK(g.command(2) == Approx(0.0).margin(1e-15));

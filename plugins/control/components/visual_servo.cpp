@@ -24,7 +24,11 @@
 // start(). In it, `converged` is raised when the error has stayed below converged_error_px for
 // converged_cycles cycles, `diverging` when it has grown for diverging_cycles cycles (the command
 // is still given), `infeasible` when the target is infeasible (zero command) and `lost` when a
-// grasp point is missing, not finite or off its image (zero command).
+// grasp point is missing, not finite or off its image (zero command). Without a target for
+// lost_after_s (the generator has no grasp seen in both images: the object left the view, its
+// perception or its stereo translation fails), `lost` is raised too, once per such spell: a
+// sequencer re-acquires the object instead of waiting for its state's timeout. The spell's clock
+// starts again when the component steps after a pause (its behavior was inactive).
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -114,9 +118,26 @@ class VisualServo final : public Component {
     declare_parameter("diverging_min_growth", convergence.diverging_min_growth, 1e-3,
                       "Growth of the error, as a fraction of it, that counts as growing for diverging_cycles")
         .range(0.0, 10.0);
+    declare_parameter("settled_error_px", convergence.settled_error_px, 0.0,
+                      "Also converged when the error is below this and has not decreased by settled_improvement_px "
+                      "for settled_cycles cycles (a rough calibration leaves a floor above converged_error_px); 0: off")
+        .range(0.0, 1e4)
+        .units("px");
+    declare_parameter("settled_cycles", convergence.settled_cycles, 50,
+                      "settled_error_px: cycles without improvement before converged is signalled")
+        .range(1, 100000)
+        .units("cycles");
+    declare_parameter("settled_improvement_px", convergence.settled_improvement_px, 0.5,
+                      "settled_error_px: a decrease of the best error by less than this is no improvement")
+        .range(0.0, 1e4)
+        .units("px");
     declare_parameter("calibration", calibration_, std::string(),
                       "Stereo head calibration (agarre stereo XML) with the cameras' configurations ^lT_e and ^rT_e; "
                       "empty: the simulated head of sim_stereo_head.xml");
+    declare_parameter("lost_after_s", lost_after_s_, 0.0,
+                      "Raise 'lost' after this long without a target (no grasp seen in both images); 0: never")
+        .range(0.0, 1e6)
+        .units("s");
   }
 
   Status configure() override {
@@ -139,17 +160,20 @@ class VisualServo final : public Component {
 
   Status start() override {
     law_->reset();
+    last_step_s_.reset();
     has_episode_ = false;
     raised_ = {};
     return Status::success();
   }
 
   void step(const StepContext& ctx) override {
+    watch_for_targets(ctx);
     const GraspTarget* target = target_.get();
     if (target == nullptr) {
       if (has_episode_) law_->reset();  // the approach is interrupted; it starts afresh
       has_episode_ = false;
       status_.write() = "no_target: no target this cycle; no command";
+      report_missing_target(ctx);
       return;
     }
     follow_period(ctx.period_s());
@@ -179,6 +203,28 @@ class VisualServo final : public Component {
   }
 
  private:
+  // The no-target clock: restarted by a target and by a step after a pause (more than two periods
+  // since the last step: the behavior was inactive, its approach starts now).
+  void watch_for_targets(const StepContext& ctx) {
+    const double now = ctx.time_s();
+    const double period = ctx.period_s() > 0.0 ? ctx.period_s() : kDefaultPeriodS;
+    const bool resumed = !last_step_s_ || now - *last_step_s_ > 2.5 * period;
+    last_step_s_ = now;
+    if (resumed || target_.get() != nullptr) {
+      since_target_s_ = now;
+      lost_without_target_ = false;
+    }
+  }
+
+  void report_missing_target(const StepContext& ctx) {
+    if (lost_after_s_ <= 0.0 || lost_without_target_) return;
+    const double waited = ctx.time_s() - since_target_s_;
+    if (waited + 1e-9 < lost_after_s_) return;
+    lost_without_target_ = true;
+    ctx.raise(signal::lost, "no target for " + fixed(waited, 2) +
+                                " s: the target generator has no grasp seen in both images");
+  }
+
   // period_s = 0 follows the task's period; the law is rebuilt when it changes (once, normally).
   void follow_period(double task_period_s) {
     if (period_s_ > 0.0 || !(task_period_s > 0.0) || task_period_s == law_->params().period_s) return;
@@ -290,6 +336,10 @@ class VisualServo final : public Component {
   ControlLawParams params_;
   vision::StereoCalibration calibration_model_;
   std::unique_ptr<ControlLaw> law_;
+  double lost_after_s_ = 0.0;
+  std::optional<double> last_step_s_;
+  double since_target_s_ = 0.0;
+  bool lost_without_target_ = false;
   bool has_episode_ = false;
   GraspTarget episode_target_;  // the target of the episode under way
   struct Raised {

@@ -34,7 +34,8 @@ class FinalClose final : public Component {
     declare_parameter("calibration", calibration_file_, std::string(),
                       "Stereo head calibration with the cameras' configurations (^lT_e); empty: the simulated head");
     declare_parameter("table_z_m", plan_params_.table_z_m, 0.0, "Height of the table top in the world frame").range(-10.0, 10.0).units("m");
-    declare_parameter("fingertip_height_m", plan_params_.fingertip_height_m, 0.004, "Height of the fingertips above the table when closing")
+    declare_parameter("fingertip_height_m", plan_params_.fingertip_height_m, 0.0025,
+                      "Height of the fingertips above the table when closing (above the guard's lowest tcp, 2 mm)")
         .range(0.0, 0.1).units("m");
     declare_parameter("clearance_m", plan_params_.clearance_m, 0.03, "Height of the tcp above the object's top before the descent")
         .range(0.0, 0.5).units("m");

@@ -38,7 +38,9 @@ class Retreat final : public Component {
       started_s_ = ctx.time_s();
       done_ = false;
     }
-    const bool there = reached(*pose, goal_, 0.003, 0.05);
+    // Without a rise there is nowhere to go: the arm still coasting from the last motion (a lift
+    // cut short by a slip) must not keep the visit from finishing.
+    const bool there = rise_m_ <= 0.0 || reached(*pose, goal_, 0.003, 0.05);
     velocity_.write() = to_vector(rise_m_ > 0.0 && !there ? screw_towards(*pose, goal_, gains_) : Screw::Zero());
     if (there && ctx.time_s() - started_s_ >= wait_s_ && !done_) {
       ctx.raise("finished", "tcp at " + millimetres(goal_.translation().z()) + ", gripper " + gripper_command_);

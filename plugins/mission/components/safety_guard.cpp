@@ -24,6 +24,10 @@ class SafetyGuard final : public Component {
         .range(-100.0, 100.0).units("m");
     declare_parameter("workspace_max_m", max_, std::vector<double>{0.75, 0.30, 0.45}, "Upper corner of the tcp's box [x y z] (world)")
         .range(-100.0, 100.0).units("m");
+    declare_parameter("outside_tolerance_m", box_.outside_tolerance_m, 0.001,
+                      "The tcp beyond the box by more than this raises outside_workspace (the arm lags its clipped "
+                      "command by a fraction of a millimetre)")
+        .range(0.0, 1.0).units("m");
     declare_parameter("max_linear_m_s", limits_.max_linear_speed_m_s, 0.12, "Speed limit; 0: none").range(0.0, 10.0).units("m/s");
     declare_parameter("max_angular_rad_s", limits_.max_angular_speed_rad_s, 1.0, "Turn rate limit; 0: none").range(0.0, 50.0).units("rad/s");
     declare_parameter("max_linear_m_s2", limits_.max_linear_acceleration_m_s2, 0.6, "Acceleration limit; 0: none")
@@ -70,7 +74,7 @@ class SafetyGuard final : public Component {
     Screw command = control::limit_twist(desired, previous_, limits_, period).twist;
     if (const std::vector<double>* p = tcp_pose_.get()) {
       if (const auto pose = pose_from_vector(*p)) {
-        const GuardResult g = guard_workspace(command, *pose, box_, table_contact_.get() && *table_contact_.get());
+        const GuardResult g = guard_workspace(command, *pose, box_, table_contact_.get() && *table_contact_.get(), period);
         command = g.command;
         if (g.outside && !outside_) ctx.raise("outside_workspace", g.reason);
         outside_ = g.outside;

@@ -8,6 +8,7 @@
 // as a last resort the last grasp is kept as unstable. The grasp carries its evaluation on this
 // object. No object, no outputs. `lost` is raised once when a tracked grasp becomes unstable or
 // none.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -64,6 +65,14 @@ class GraspTrackerComponent final : public Component {
                       "smoothing=kalman: standard deviation of a measured grasp point")
         .range(1e-6, 1e4)
         .units("px");
+    declare_parameter("hold_circular_grasps", hold_circular_, false,
+                      "On a circular object (a disk, a washer: its contour shows no turn), hold the grasp along "
+                      "circular_grasp_angle_deg; off: the thesis's tracking alone");
+    declare_parameter("circular_grasp_angle_deg", circular_angle_deg_, 0.0,
+                      "hold_circular_grasps: the image direction of the grasp line, from +u towards +v (the fingers' "
+                      "line at the target)")
+        .range(-360.0, 360.0)
+        .units("deg");
     grasp::declare_search_parameters([this](auto&&... a) -> ParamSpec& { return declare_parameter(a...); }, search_);
   }
 
@@ -71,6 +80,8 @@ class GraspTrackerComponent final : public Component {
     if (auto error = search_.resolve()) return Status::refuse(*error);
     params_.search = search_.params;
     params_.filter.mode = filter_mode(smoothing_);
+    params_.circular_grasp_angle_rad.reset();
+    if (hold_circular_) params_.circular_grasp_angle_rad = circular_angle_deg_ * M_PI / 180.0;
     try {
       tracker_ = std::make_unique<GraspTracker>(params_, make_translator(translation_));
     } catch (const std::invalid_argument& e) {
@@ -93,6 +104,7 @@ class GraspTrackerComponent final : public Component {
     std::string& line = status_.write_at(time_s);
     line.assign(to_string(out.status));
     line += ": " + out.reason;
+    if (out.turned_to_preferred_angle) line += "; held along circular_grasp_angle_deg (a circular object)";
     if (out.grasp) write_grasp(out, time_s);
 
     const bool holding = out.status == TrackingStatus::new_grasp || out.status == TrackingStatus::tracked ||
@@ -131,6 +143,8 @@ class GraspTrackerComponent final : public Component {
   grasp::SearchParameterValues search_;
   std::string translation_;
   std::string smoothing_;
+  bool hold_circular_ = false;
+  double circular_angle_deg_ = 0.0;
   std::unique_ptr<GraspTracker> tracker_;
   bool holding_ = false;  // the last object had a stable grasp: `lost` is raised once per loss
   FailureLog failures_{*this};

@@ -36,6 +36,12 @@ class StereoTranslate final : public Component {
  public:
   StereoTranslate() {
     declare_parameter("translation", translation_, std::string("moments"), kTranslationDoc).one_of(translation_names());
+    declare_parameter("disparity_max_shift_px", options_.disparity_max_shift_px, 0.0,
+                      "Check the translation against the reference points carried by the centroids' disparity (on the "
+                      "nearest points of the same edges, at most this far): one that disagrees by more than 2 px or "
+                      "fails is replaced by them (0: off, the thesis's translation alone)")
+        .range(0.0, 1000.0)
+        .units("px");
     declare_parameter("reference_side", reference_side_, std::string("left"),
                       "The image the grasp was tracked on (the thesis tracks on the left); the other is translated to")
         .one_of({"left", "right"});
@@ -72,7 +78,7 @@ class StereoTranslate final : public Component {
       failures_.failed(line);
       return;
     }
-    const StereoGrasp stereo = translate_stereo(*translator_, head_, side_, *tracked, *other);
+    const StereoGrasp stereo = translate_stereo(*translator_, head_, side_, *tracked, *other, vision::CameraSide::left, options_);
     if (!stereo.other.ok()) {
       line = "failed: " + std::string(to_string(stereo.other.status)) + ": " + stereo.other.reason;
       failures_.failed(line);
@@ -84,6 +90,7 @@ class StereoTranslate final : public Component {
         grasp::evaluate_grasp(translated.object(), translated.location1(), translated.location2(), evaluation_);
     grasp::summarize(translated, evaluation.value_or(grasp->evaluation), grasp_out_.write_at(time_s));
     line = "ok: translated by " + std::string(translator_->name());
+    if (!stereo.other.note.empty()) line += " (" + stereo.other.note + ")";
     if (stereo.point1.ok() && stereo.point2.ok()) {
       std::vector<double>& xyz = points_.write_at(time_s);
       xyz.clear();
@@ -110,6 +117,7 @@ class StereoTranslate final : public Component {
 
   std::string translation_;
   std::string reference_side_;
+  StereoOptions options_;
   std::string calibration_;
   vision::StereoHead head_;
   vision::CameraSide side_ = vision::CameraSide::left;

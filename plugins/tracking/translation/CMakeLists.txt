@@ -11,6 +11,8 @@ agarre_add_algorithm_library(agarre_tracking_translation ALIAS tracking_translat
   src/point_filter.cpp
   src/grasp_tracker.cpp
   src/stereo_translation.cpp
+  src/disparity_transfer.cpp
+  src/circular_grasp.cpp
   PUBLIC agarre::grasp_search agarre::vision_camera opencv_core
   PRIVATE opencv_calib3d)
 

@@ -199,6 +199,10 @@ const ControlOutput& ControlLaw::step(const ServoFeatures& features, const Servo
       break;
     case ErrorTrend::converged:
       output_.status = ServoStatus::converged;
+      if (monitor_.settled())
+        output_.reason = "settled: the error has not decreased for " +
+                         std::to_string(monitor_.cycles_without_improvement()) + " cycles (now " +
+                         std::to_string(output_.max_error_px) + " px)";
       break;
     case ErrorTrend::diverging:
       output_.status = ServoStatus::diverging;

@@ -15,6 +15,12 @@ std::string validation_error(const ConvergenceCriteria& c) {
     out << "convergence: diverging_cycles must be at least 1, got " << c.diverging_cycles;
   } else if (!(std::isfinite(c.diverging_min_growth) && c.diverging_min_growth >= 0.0)) {
     out << "convergence: diverging_min_growth must be finite and >= 0, got " << c.diverging_min_growth;
+  } else if (!(std::isfinite(c.settled_error_px) && c.settled_error_px >= 0.0)) {
+    out << "convergence: settled_error_px must be finite and >= 0, got " << c.settled_error_px;
+  } else if (c.settled_cycles < 1) {
+    out << "convergence: settled_cycles must be at least 1, got " << c.settled_cycles;
+  } else if (!(std::isfinite(c.settled_improvement_px) && c.settled_improvement_px >= 0.0)) {
+    out << "convergence: settled_improvement_px must be finite and >= 0, got " << c.settled_improvement_px;
   }
   return out.str();
 }
@@ -37,6 +43,9 @@ void ServoMonitor::reset() {
   last_error_px_ = -1.0;
   below_ = 0;
   growing_ = 0;
+  best_error_px_ = -1.0;
+  stalled_ = 0;
+  settled_ = false;
 }
 
 ErrorTrend ServoMonitor::update(double error_px) {
@@ -46,7 +55,19 @@ ErrorTrend ServoMonitor::update(double error_px) {
                     error_px > last_error_px_ * (1.0 + criteria_.diverging_min_growth);
   growing_ = grew ? growing_ + 1 : 0;
   last_error_px_ = error_px;
+  if (best_error_px_ < 0.0 || error_px < best_error_px_ - criteria_.settled_improvement_px) {
+    best_error_px_ = error_px;
+    stalled_ = 0;
+  } else {
+    ++stalled_;
+  }
+  settled_ = false;
   if (below_ >= criteria_.converged_cycles) return ErrorTrend::converged;
+  if (criteria_.settled_error_px > 0.0 && error_px <= criteria_.settled_error_px &&
+      stalled_ >= criteria_.settled_cycles) {
+    settled_ = true;
+    return ErrorTrend::converged;
+  }
   if (growing_ >= criteria_.diverging_cycles) return ErrorTrend::diverging;
   return ErrorTrend::approaching;
 }

@@ -23,6 +23,9 @@ Eigen::Vector3d foot_on(const Line3& line, const Eigen::Vector3d& p) {
 
 // Sizes below this (m) are no size: a grasp of coincident points, a flat box.
 constexpr double kMinLength_m = 1e-6;
+// The two width sides are equally near the grasp when their distances differ by less than this.
+constexpr double kBaseTie_m = 0.002;
+constexpr double kBaseTieFraction = 0.05;  // of the sum of the two distances
 
 }  // namespace
 
@@ -61,6 +64,15 @@ TargetMeasurement measure_target_parameters(const vision::StereoHead& head, cons
   const double d0 = (foot_on(width_sides[0], centre) - centre).norm();
   const double d1 = (foot_on(width_sides[1], centre) - centre).norm();
   t.base_side = d0 <= d1 ? 0 : 1;
+  // A grasp across the middle of its box (a disk, a bar held at its centre) has no nearer side.
+  // Either may be the base; the one whose target needs the smaller turn of the grasp is taken,
+  // not the one a pixel of noise makes nearer (a departure: docs/control.md).
+  if (std::abs(d0 - d1) <= kBaseTie_m + kBaseTieFraction * (d0 + d1)) {
+    const Eigen::Vector3d towards_side0 = 0.5 * (c[0] + c[1]) - 0.5 * (c[3] + c[2]);
+    const double orientation0 = (t.g2_m - t.g1_m).cross(towards_side0).z();
+    const int side0 = (orientation0 > 0.0 ? 1 : -1) * left_landmark.handedness();
+    t.base_side = side0 * left_landmark.direction.dot(t.g1_m - t.g2_m) >= 0.0 ? 0 : 1;
+  }
   const Line3& base = width_sides[static_cast<std::size_t>(t.base_side)];
   const std::array<Eigen::Vector3d, 2> base_ends =
       t.base_side == 0 ? std::array<Eigen::Vector3d, 2>{c[0], c[1]} : std::array<Eigen::Vector3d, 2>{c[3], c[2]};

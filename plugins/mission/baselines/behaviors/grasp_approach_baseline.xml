@@ -21,12 +21,15 @@
   <output name="right_target" from="generator.right_points" doc="Target grasp points in the right image"/>
   <param name="translation" to="stereo.translation" default="moments" doc="moments, homography or bspline (stereo translation)"/>
   <param name="method" to="tracker.method" default="naive" doc="The baseline: naive or antipodal"/>
+  <param name="disparity_max_shift_px" to="stereo.disparity_max_shift_px" default="15" doc="Right grasp points checked against the left ones carried by the centroids' disparity (0: off)"/>
+  <param name="lost_after_s" to="law.lost_after_s" default="3" doc="The law raises lost after this long without a target (0: never)"/>
   <param name="landmark" to="generator.landmark" default="plugins/control/data/sim_grasp_landmark.xml" doc="Landmark file (scripts/make_sim_landmark.sh)"/>
   <param name="calibration" to="stereo.calibration generator.calibration law.calibration" doc="Stereo head file; empty: the simulated head"/>
   <param name="smoothing_weight" to="tracker.smoothing_weight" doc="Exponential smoothing of the baseline's points (1: none)"/>
   <param name="dof" to="law.dof" default="4" doc="4 or 6 controlled degrees of freedom"/>
   <param name="gain" to="law.gain" default="1.0" doc="λ of the control law"/>
   <param name="converged_error_px" to="law.converged_error_px" default="2.5" doc="Convergence threshold"/>
+  <param name="settled_error_px" to="law.settled_error_px" default="8" doc="Also converged below this when the error stops decreasing (rough calibration)"/>
   <param name="max_linear_speed_m_s" to="law.max_linear_speed_m_s" default="0.08" doc="Speed limit of the law"/>
   <param name="max_angular_speed_rad_s" to="law.max_angular_speed_rad_s" default="0.6" doc="Turn rate limit of the law"/>
   <param name="max_linear_acceleration_m_s2" to="law.max_linear_acceleration_m_s2" default="0.3" doc="Acceleration limit of the law"/>

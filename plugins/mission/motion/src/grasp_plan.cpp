@@ -9,7 +9,8 @@
 namespace agarre::mission {
 
 namespace {
-constexpr double kThinnest = 0.0008;  // m: thinner than this, the fingers would scrape the table
+// A top estimated this far below the table is a wrong reconstruction, not a thin object.
+constexpr double kLowestBelievableTop_m = -0.02;
 }  // namespace
 
 GraspPlan plan_grasp(const Eigen::Vector3d& p1_world, const Eigen::Vector3d& p2_world, double current_yaw_rad,
@@ -34,12 +35,16 @@ GraspPlan plan_grasp(const Eigen::Vector3d& p1_world, const Eigen::Vector3d& p2_
   }
   plan.top_z_m = 0.5 * (p1_world.z() + p2_world.z());
   const double thickness = plan.top_z_m - params.table_z_m;
-  if (thickness < kThinnest) {
-    plan.error = "the object's top (" + std::to_string(thickness * 1e3) + " mm above the table) is too low to grasp";
+  if (thickness < kLowestBelievableTop_m) {
+    plan.error = "the object's top is estimated " + std::to_string(-thickness * 1e3) +
+                 " mm below the table: the grasp points' reconstruction is wrong";
     return plan;
   }
-  // Thin objects: the fingertips at mid-thickness when that is below the fingertip height.
-  const double grasp_z = params.table_z_m + std::min(params.fingertip_height_m, 0.5 * thickness);
+  // The fingertips close at a fixed height above the table, whatever the estimated thickness: with
+  // a rough calibration the stereo estimate of a thin object's top is off by millimetres (it even
+  // falls below the table), while any object thicker than the fingertip height is met there.
+  plan.top_z_m = std::max(plan.top_z_m, params.table_z_m + params.fingertip_height_m);
+  const double grasp_z = params.table_z_m + params.fingertip_height_m;
   // The grasp line's direction is defined up to a half turn: take the one nearer the tool's yaw.
   double yaw = std::atan2(line.y(), line.x());
   while (yaw - current_yaw_rad > std::numbers::pi / 2) yaw -= std::numbers::pi;

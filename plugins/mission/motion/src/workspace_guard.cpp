@@ -1,8 +1,11 @@
 #include "agarre/mission/workspace_guard.hpp"
 
+#include <algorithm>
+
 namespace agarre::mission {
 
-GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact) {
+GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact,
+                            double period_s) {
   GuardResult out;
   out.command = command;
   const Eigen::Matrix3d& r = pose.linear();
@@ -11,14 +14,21 @@ GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose,
   static constexpr const char* kAxis[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     const bool below = p[i] < box.min_m[i], above = p[i] > box.max_m[i];
-    out.outside = out.outside || below || above;
-    // Moving back in is allowed; moving further out is not.
-    if ((below && v_world[i] < 0.0) || (above && v_world[i] > 0.0)) {
-      v_world[i] = 0.0;
+    out.outside = out.outside || p[i] < box.min_m[i] - box.outside_tolerance_m ||
+                  p[i] > box.max_m[i] + box.outside_tolerance_m;
+    // Moving back in is allowed; moving further out is not, nor, inside, past a face within a period.
+    double allowed = v_world[i];
+    if (below) allowed = std::max(allowed, 0.0);
+    else if (above) allowed = std::min(allowed, 0.0);
+    else if (period_s > 0.0)
+      allowed = std::clamp(allowed, (box.min_m[i] - p[i]) / period_s, (box.max_m[i] - p[i]) / period_s);
+    if (allowed != v_world[i]) {
+      const bool towards_min = v_world[i] < 0.0;
+      v_world[i] = allowed;
       out.clipped = true;
       out.reason += std::string(out.reason.empty() ? "" : "; ") + "tcp " + kAxis[i] + " = " + std::to_string(p[i]) +
-                    " m is " + (below ? "below " : "above ") + std::to_string(below ? box.min_m[i] : box.max_m[i]) +
-                    " m";
+                    " m is " + (below ? "below " : above ? "above " : "nearing ") +
+                    std::to_string(towards_min ? box.min_m[i] : box.max_m[i]) + " m";
     }
   }
   if (table_contact && v_world.z() < 0.0) {

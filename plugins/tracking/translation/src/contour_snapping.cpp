@@ -10,15 +10,14 @@ namespace agarre::tracking {
 
 namespace {
 
-struct Crossing {
-  vision::LocationCoord location;  // the segment's end nearest to the crossing
-  cv::Point2d point;
-};
-
 double cross(cv::Point2d a, cv::Point2d b) { return a.x * b.y - a.y * b.x; }
 
+double squared(cv::Point2d d) { return d.dot(d); }
+
+}  // namespace
+
 void line_crossings(const vision::ObjectDescription& object, cv::Point2d origin, cv::Point2d direction,
-                    std::vector<Crossing>& out) {
+                    std::vector<ContourCrossing>& out) {
   for (int c = 0; c < static_cast<int>(object.contours.size()); ++c) {
     const auto& points = object.contours[static_cast<std::size_t>(c)].points;
     const int n = static_cast<int>(points.size());
@@ -32,7 +31,7 @@ void line_crossings(const vision::ObjectDescription& object, cv::Point2d origin,
       if (side_a == side_b) continue;  // the segment lies on the line: its ends are crossings of their neighbours
       const double t = side_a / (side_a - side_b);
       if (t >= 1.0) continue;
-      Crossing crossing;
+      ContourCrossing crossing;
       crossing.point = a + t * (b - a);
       crossing.location = {c, t <= 0.5 ? i : (i + 1) % n};
       out.push_back(crossing);
@@ -40,15 +39,11 @@ void line_crossings(const vision::ObjectDescription& object, cv::Point2d origin,
   }
 }
 
-double squared(cv::Point2d d) { return d.dot(d); }
-
-}  // namespace
-
 std::optional<std::pair<vision::LocationCoord, vision::LocationCoord>> snap_grasp_line(
     const vision::ObjectDescription& object, cv::Point2d p1, cv::Point2d p2) {
   const cv::Point2d line = p2 - p1;
   if (!(std::hypot(line.x, line.y) > 1e-9)) return std::nullopt;
-  thread_local std::vector<Crossing> crossings;
+  thread_local std::vector<ContourCrossing> crossings;
   crossings.clear();
   line_crossings(object, p1, line, crossings);
   std::optional<vision::LocationCoord> first, second;

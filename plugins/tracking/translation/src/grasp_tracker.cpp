@@ -4,6 +4,8 @@
 #include <tuple>
 #include <utility>
 
+#include "agarre/tracking/circular_grasp.hpp"
+
 namespace agarre::tracking {
 
 std::string_view to_string(TrackingStatus status) {
@@ -49,6 +51,15 @@ std::optional<grasp::GraspEvaluation> GraspTracker::evaluate(const grasp::GraspD
 }
 
 void GraspTracker::accept(grasp::GraspDescription grasp, grasp::GraspEvaluation evaluation, TrackingStatus status) {
+  if (params_.circular_grasp_angle_rad && is_circular(grasp.object())) {
+    if (auto turned = diameter_grasp(grasp, *params_.circular_grasp_angle_rad)) {
+      if (const auto turned_evaluation = evaluate(*turned); stable(turned_evaluation)) {
+        grasp = std::move(*turned);
+        evaluation = *turned_evaluation;
+        output_.turned_to_preferred_angle = true;
+      }
+    }
+  }
   output_.status = status;
   output_.evaluation = evaluation;
   output_.grasp = grasp;

@@ -14,7 +14,7 @@ namespace agarre::mission {
 
 struct GraspPlanParams {
   double table_z_m = 0.0;             // the table top in the world frame
-  double fingertip_height_m = 0.004;  // tcp (the fingertips) above the table when closing, at most
+  double fingertip_height_m = 0.0025;  // tcp (the fingertips) above the table when closing
   double clearance_m = 0.03;          // tcp above the object's top before the descent
   double opening_margin_m = 0.004;    // each side, beyond the grasp points
   double max_opening_m = 0.10;        // the gripper's largest opening

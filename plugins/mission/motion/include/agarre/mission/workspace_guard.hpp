@@ -14,6 +14,9 @@ namespace agarre::mission {
 struct Workspace {
   Eigen::Vector3d min_m{0.25, -0.30, 0.002};  // world frame; min z: the tcp above the table
   Eigen::Vector3d max_m{0.75, 0.30, 0.45};
+  // The tcp counts as outside (GuardResult::outside) only beyond the box by more than this: the
+  // arm follows a clipped command with a lag of a fraction of a millimetre.
+  double outside_tolerance_m = 0.0;
 };
 
 struct GuardResult {
@@ -24,7 +27,10 @@ struct GuardResult {
 };
 
 // `command`, `pose`: the screw in e and world_T_e. `table_contact`: a finger touches the table
-// (downward motion removed). Rotations are never removed: they do not move the tcp.
-GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact);
+// (downward motion removed). Rotations are never removed: they do not move the tcp. With a
+// period_s > 0 the motion is also slowed so that one period of it ends on the box's face, not
+// beyond it; 0: only motion from outside further out is removed.
+GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact,
+                            double period_s = 0.0);
 
 }  // namespace agarre::mission

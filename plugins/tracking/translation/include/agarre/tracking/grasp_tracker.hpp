@@ -32,6 +32,10 @@ struct TrackerParams {
   int evaluation_tolerance = 1;
   int window_size = 10;  // grasps kept in the tracking window, >= 1
   PointFilterParams filter;
+  // On a circular object (circular_grasp.hpp), the grasp is held along this image direction
+  // (rad, from +u towards +v: the fingers' line at the target), when it passes the evaluation
+  // there; unset: the thesis's tracking alone.
+  std::optional<double> circular_grasp_angle_rad;
 };
 
 // Throws std::invalid_argument naming the parameter when a value is out of range.
@@ -47,6 +51,7 @@ struct TrackingOutput {
   std::optional<std::pair<cv::Point2d, cv::Point2d>> predicted;  // Kalman: expected at the next step
   int translations = 0;  // grasps translated on this step (1 + the window grasps tried)
   bool searched = false;
+  bool turned_to_preferred_angle = false;  // a circular object's grasp held along circular_grasp_angle_rad
 };
 
 class GraspTracker final {

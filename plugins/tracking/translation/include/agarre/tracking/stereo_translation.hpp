@@ -15,11 +15,21 @@ struct StereoGrasp {
   vision::Reconstruction point1, point2;
 };
 
+struct StereoOptions {
+  // The disparity check (disparity_transfer.hpp): the reference points shifted by the disparity
+  // of the two centroids and put on the nearest contour points of the same edges, at most this
+  // far from the shifted points; 0: off. A translation whose points are within
+  // kDisparityAgreementPx of those is kept as it is; one that failed or disagrees is replaced,
+  // with a note. With no such points, the translation is left as it is.
+  double disparity_max_shift_px = 0.0;
+};
+inline constexpr double kDisparityAgreementPx = 2.0;
+
 // `reference` is the grasp on the `reference_side` image; `other_object` the object in the other
 // image. The 3D points are in the frame of camera `frame`. The head must be usable.
 StereoGrasp translate_stereo(GraspTranslator& translator, const vision::StereoHead& head,
                              vision::CameraSide reference_side, const grasp::GraspDescription& reference,
                              const vision::ObjectDescription& other_object,
-                             vision::CameraSide frame = vision::CameraSide::left);
+                             vision::CameraSide frame = vision::CameraSide::left, const StereoOptions& options = {});
 
 }  // namespace agarre::tracking
