@@ -19,6 +19,7 @@
   <output name="right_grasp" from="stereo.grasp" doc="The same grasp on the right image"/>
   <output name="points" from="stereo.points" doc="3D grasp points [X1 Y1 Z1 X2 Y2 Z2] in the left camera frame (m)"/>
   <output name="tracking_status" from="tracker.status" doc="The grasp tracker's status"/>
+  <output name="grasp_evaluation" from="tracker.evaluation" doc="The tracked grasp's type and evaluation, as text"/>
   <output name="gate_status" from="gate.status" doc="The stereo gate's status"/>
   <output name="target_status" from="generator.status" doc="The target generator's status"/>
   <output name="left_target" from="generator.left_points" doc="Target grasp points in the left image [u1 v1 u2 v2]"/>

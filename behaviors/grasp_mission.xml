@@ -29,6 +29,7 @@
   <output name="error" from="approach.error" doc="Grasp points minus targets, px"/>
   <output name="law_status" from="approach.law_status" doc="The control law's status"/>
   <output name="tracking_status" from="approach.tracking_status" doc="The grasp tracker's status"/>
+  <output name="grasp_evaluation" from="approach.grasp_evaluation" doc="The tracked grasp's type and evaluation, as text"/>
   <output name="left_grasp" from="approach.left_grasp" doc="The grasp tracked on the left image"/>
   <output name="right_grasp" from="approach.right_grasp" doc="The grasp on the right image"/>
   <output name="left_target" from="approach.left_target" doc="Target grasp points in the left image"/>

@@ -77,7 +77,7 @@
 
   <component id="series" type="mission.csv_log">
     <param name="file" value="${out}/series.csv"/>
-    <param name="names" value="tcp error velocity object left_target right_target left_force right_force max_error_px width law phase"/>
+    <param name="names" value="tcp error velocity object left_target right_target left_force right_force max_error_px width law phase grasp"/>
     <param name="sizes" value="7 8 6 7 4 4"/>
   </component>
   <connect from="arm.tcp_pose" to="series.v0"/>
@@ -92,6 +92,7 @@
   <connect from="gripper.width_m" to="series.s3"/>
   <connect from="mission.law_status" to="series.t0"/>
   <connect from="mission.close_status" to="series.t1"/>
+  <connect from="mission.grasp_evaluation" to="series.t2"/>
 
   <component id="left_view" type="grasp.annotate"/>
   <component id="right_view" type="grasp.annotate"/>

@@ -7,7 +7,8 @@ if(NOT TARGET agarre_mission_report)
 endif()
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs videoio)
 add_executable(agarre_mission_report_tests readers_test.cpp figures_test.cpp page_test.cpp out_option_test.cpp synthetic_run.cpp)
-target_link_libraries(agarre_mission_report_tests PRIVATE agarre_test_support agarre::mission_report opencv_imgcodecs opencv_videoio Catch2::Catch2)
+target_link_libraries(agarre_mission_report_tests PRIVATE agarre_test_support agarre::mission_report opencv_imgcodecs opencv_videoio
+                      nlohmann_json::nlohmann_json Catch2::Catch2)
 target_compile_definitions(agarre_mission_report_tests PRIVATE AGARRE_MISSION_REPORT_TOOL="$<TARGET_FILE:agarre-mission-report>"
   AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
 add_dependencies(agarre_mission_report_tests agarre-mission-report agarre agarre_demo)

@@ -1,6 +1,7 @@
 // The HTML page and the whole writer (report_page.hpp, report_writer.hpp) on a synthetic run
 // folder, and the command's exit codes and messages on missing and malformed files.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstdio>
@@ -82,6 +83,16 @@ TEST_CASE("the writer makes the figures and a page that references every one of 
   CHECK(html.find("grasp in the left image") != std::string::npos);
   CHECK(html.find("final close plan</th><td>grasp 55 mm wide") != std::string::npos);
   CHECK(html.find("href=\"mission.avi\"") != std::string::npos);
+  CHECK(html.find("its evaluation</th><td>squeezing, quality 0.209, 0/5 fail") != std::string::npos);
+  // The same in JSON: outcome, states with their events, the grasp and its evaluation.
+  const auto summary = nlohmann::json::parse(read((fs::path(dir) / "mission_summary.json").string()));
+  CHECK(summary["outcome"] == "succeeded");
+  CHECK(summary["reason"] == "object lifted and verified");
+  REQUIRE(summary["states"].size() >= 4);
+  CHECK(summary["states"][0]["state"] == "pre_position");
+  CHECK(summary["states"][0]["event"] == "positioned");
+  CHECK(summary["grasp"]["grasp chosen (left image), its evaluation"] ==
+        "squeezing, quality 0.209, 0/5 fail; g 0.6 px, opening 69.5 px");
 }
 
 TEST_CASE("without a video the page says so and shows the plots") {

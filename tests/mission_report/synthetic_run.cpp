@@ -17,7 +17,7 @@ std::string synthetic_series(int rows) {
   for (int i = 0; i < 7; ++i) text += ",object_" + std::to_string(i);
   for (int i = 0; i < 4; ++i) text += ",left_target_" + std::to_string(i);
   for (int i = 0; i < 4; ++i) text += ",right_target_" + std::to_string(i);
-  text += ",left_force,right_force,max_error_px,width,law,phase\n";
+  text += ",left_force,right_force,max_error_px,width,law,phase,grasp\n";
   const double left_target[] = {270, 440, 530, 440}, right_target[] = {110, 440, 370, 440};
   char cell[64];
   for (int c = 0; c < rows; ++c) {
@@ -43,7 +43,8 @@ std::string synthetic_series(int rows) {
     else text += ",";
     add(t >= 2.5 ? 0.056 : 0.09);
     text += approach ? ",\"running: error, gain \"\"1\"\"\"" : ",";
-    text += t >= 2.0 && t < 3.0 ? ",\"above: grasp 55 mm wide\"\n" : ",\n";
+    text += t >= 2.0 && t < 3.0 ? ",\"above: grasp 55 mm wide\"" : ",";
+    text += approach ? ",\"squeezing, quality 0.209, 0/5 fail; g 0.6 px, opening 69.5 px\"\n" : ",\n";
   }
   return text;
 }

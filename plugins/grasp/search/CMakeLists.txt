@@ -11,4 +11,5 @@ agarre_add_algorithm_library(agarre_grasp_search ALIAS grasp_search
   src/grasp_description.cpp
   src/grasp_search.cpp
   src/brute_force_search.cpp
+  src/search_summary.cpp
   PUBLIC agarre::vision_perception opencv_core)

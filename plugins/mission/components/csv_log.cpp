@@ -1,9 +1,9 @@
 // mission.csv_log: the mission's time series as CSV (issue 8, "what a run leaves"): one row per
 // cycle, the cycle and task time, then each connected input's values in its own columns. Vector
 // inputs v0..v5 take `sizes[k]` columns each (empty cells when absent or shorter), scalar inputs
-// s0..s3 one column, text inputs t0..t1 one quoted column.
+// s0..s3 one column, text inputs t0..t2 one quoted column.
 //
-//   v0..v5, s0..s3, t0..t1 --->+-----------------+
+//   v0..v5, s0..s3, t0..t2 --->+-----------------+
 //                              | mission.csv_log |  (writes `file`)
 //                              +-----------------+
 #include <array>
@@ -18,7 +18,7 @@
 namespace agarre::mission {
 namespace {
 
-constexpr std::size_t kVectors = 6, kScalars = 4, kTexts = 2;
+constexpr std::size_t kVectors = 6, kScalars = 4, kTexts = 3;
 
 class CsvLog final : public Component {
  public:
@@ -31,7 +31,7 @@ class CsvLog final : public Component {
       texts_[k] = &declare_input<std::string>("t" + std::to_string(k), "A text series", Presence::optional);
     declare_parameter("file", file_, std::string(), "CSV file to write (folders created); required");
     declare_parameter("names", names_, std::string(),
-                      "Column name prefixes, space-separated, for the connected inputs in the order v0..v5, s0..s3, t0..t1");
+                      "Column name prefixes, space-separated, for the connected inputs in the order v0..v5, s0..s3, t0..t2");
     declare_parameter("sizes", sizes_, std::vector<double>{}, "Columns of v0..v5 (one number per vector input used)").range(0, 1000);
   }
 

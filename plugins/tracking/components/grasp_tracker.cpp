@@ -1,7 +1,7 @@
 // tracking.grasp_tracker: the grasp search and tracking filter (thesis §5.4, algorithm 5.2).
 //
 //            +-------------------------+
-//   object ->|  tracking.grasp_tracker |--> grasp, status
+//   object ->|  tracking.grasp_tracker |--> grasp, evaluation (text), status
 //            +-------------------------+
 // On the first object (or when nothing is tracked) a grasp is searched; on each later object
 // the last grasp is translated and evaluated, then the tracking window, then a new search, and
@@ -128,6 +128,9 @@ class GraspTrackerComponent final : public Component {
     grasp::summarize(*out.grasp, evaluation, g);
     g.point1 = out.point1;  // the smoothed points; the grasp's own with smoothing=none
     g.point2 = out.point2;
+    std::string& text = evaluation_.write_at(time_s);
+    text.clear();
+    for (const std::string& line : grasp::evaluation_lines(g)) text += (text.empty() ? "" : "; ") + line;
   }
 
   Input<vision::ObjectDescription>& object_ =
@@ -136,6 +139,8 @@ class GraspTrackerComponent final : public Component {
       "grasp",
       "The tracked grasp on this object with its evaluation (unstable: the last grasp, failing); points smoothed "
       "when smoothing is on; absent when the status is none");
+  Output<std::string>& evaluation_ = declare_output<std::string>(
+      "evaluation", "The grasp's type and evaluation as text (quality, tests failing, α1 α2 β1 β2 γ, opening)");
   Output<std::string>& status_ = declare_output<std::string>(
       "status", "new, tracked, recovered_from_window, unstable or none, then ': ' and a sentence");
 

@@ -93,14 +93,7 @@ void grasp_caption(const GraspCandidates* candidates, const SelectedGrasp* grasp
     lines.emplace_back("selected grasp: none");
     return;
   }
-  const GraspEvaluation& e = grasp->evaluation;
-  std::snprintf(text, sizeof text, "%s, quality %.3f, %d/5 fail", std::string(to_string(grasp->type)).c_str(), e.quality,
-                e.failing);
-  lines.emplace_back(text);
-  std::snprintf(text, sizeof text, "a1 %.0f a2 %.0f b1 %.1f b2 %.1f", e.alpha1_deg, e.alpha2_deg, e.beta1_deg, e.beta2_deg);
-  lines.emplace_back(text);
-  std::snprintf(text, sizeof text, "g %.1f px, opening %.1f px", e.gamma_px, e.opening_px);
-  lines.emplace_back(text);
+  for (std::string& line : evaluation_lines(*grasp)) lines.push_back(std::move(line));
 }
 
 void draw_grasp_legend(cv::Mat& bgr, const GraspDrawingStyle& style) {

@@ -54,8 +54,20 @@ std::vector<std::pair<std::string, std::string>> grasp_summary(const SeriesTable
     if (v.state == "grasp_approach" && v.left && v.event == "converged") converged = &v;
   if (converged) rows.emplace_back("approach converged", fixed(converged->left_time_s, 2) + " s: " + converged->detail);
   else if (approach) rows.emplace_back("approach", "did not converge");
-  if (!s.error.empty() && !s.left_target.empty() && !s.right_target.empty()) {
-    const long row = row_at(s, converged ? converged->left_time_s : INFINITY);
+  const bool have_points = !s.error.empty() && !s.left_target.empty() && !s.right_target.empty();
+  const long row_converged = have_points ? row_at(s, converged ? converged->left_time_s : INFINITY) : -1;
+  // The grasp tracker's evaluation text (column `grasp`) on the row of convergence, else the last one.
+  if (const int column = table.column("grasp"); column >= 0) {
+    const auto& texts = table.texts[static_cast<std::size_t>(column)];
+    std::string text;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      if (!texts[i].empty()) text = texts[i];
+      if (row_converged >= 0 && i >= static_cast<std::size_t>(row_converged) && !text.empty()) break;
+    }
+    if (!text.empty()) rows.emplace_back("grasp chosen (left image), its evaluation", text);
+  }
+  if (have_points) {
+    const long row = row_converged;
     if (row >= 0) {
       const auto r = static_cast<std::size_t>(row);
       rows.emplace_back("grasp in the left image (" + fixed(s.time_s[r], 2) + " s)", points(s.left_target, s.error, 0, r));

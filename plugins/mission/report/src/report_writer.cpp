@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
@@ -148,6 +149,31 @@ ReportResult write_mission_report(const ReportOptions& o) {
     return result;
   }
   result.written.push_back(result.index_file);
+
+  // The mission in one JSON file: outcome and reason, the states with their times and events,
+  // the grasp chosen with its evaluation (the rows of the page's grasp table).
+  nlohmann::json summary{{"task", r.task}, {"outcome", r.outcome}, {"reason", r.reason},
+                         {"task_time_s", r.task_time_s}, {"wall_time_s", r.wall_time_s}};
+  summary["states"] = nlohmann::json::array();
+  for (const StateVisit& v : r.history) {
+    nlohmann::json state{{"state", v.state}, {"entered_s", v.entered_time_s}};
+    if (v.left) {
+      state["left_s"] = v.left_time_s;
+      state["event"] = v.event;
+      state["to"] = v.to;
+      state["detail"] = v.detail;
+    }
+    summary["states"].push_back(std::move(state));
+  }
+  summary["grasp"] = nlohmann::json::object();
+  for (const auto& [what, value] : page.grasp) summary["grasp"][what] = value;
+  const std::string summary_file = (dir / "mission_summary.json").string();
+  std::ofstream json(summary_file);
+  if (!json || !(json << summary.dump(2) << "\n")) {
+    result.error = summary_file + ": cannot be written";
+    return result;
+  }
+  result.written.push_back(summary_file);
   return result;
 }
 

@@ -4,6 +4,7 @@
 // Header-only; the grasp plugin's port types are these values.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <opencv2/core/types.hpp>
@@ -44,6 +45,11 @@ struct GraspCandidates {
   std::vector<RegionTrace> regions;
   std::vector<GraspCandidate> candidates;
 };
+
+// The grasp's type and evaluation in three short lines ("squeezing, quality 0.209, 0/5 fail",
+// "a1 175 a2 179 b1 0.3 b2 -0.3", "g 0.6 px, opening 69.5 px"): the viewers' caption and the
+// text of a mission's series.
+std::vector<std::string> evaluation_lines(const SelectedGrasp& grasp);
 
 inline void summarize(const GraspDescription& grasp, const GraspEvaluation& evaluation, SelectedGrasp& out) {
   out.location1 = grasp.location1();
