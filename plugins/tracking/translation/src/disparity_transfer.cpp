@@ -13,6 +13,7 @@ constexpr double kSameDirectionCosine = 0.7;  // tangents within about 45°
 // The unit tangent of contour `c` at point `i`, from the points kTangentSpan either side.
 cv::Point2d tangent(const vision::Contour& c, int i) {
   const int n = c.point_count();
+  if (n < 2 * kTangentSpan + 1) return {0.0, 0.0};  // too short to tell a direction: matches nothing
   const cv::Point2d d = c.points[static_cast<std::size_t>((i + kTangentSpan) % n)] -
                         c.points[static_cast<std::size_t>((i - kTangentSpan + n) % n)];
   const double length = std::hypot(d.x, d.y);
@@ -27,7 +28,6 @@ std::optional<vision::LocationCoord> nearest_alike(const vision::ObjectDescripti
   double best_distance = max_shift_px;
   for (int c = 0; c < static_cast<int>(object.contours.size()); ++c) {
     const vision::Contour& contour = object.contours[static_cast<std::size_t>(c)];
-    if (contour.point_count() < 2 * kTangentSpan + 1) continue;
     for (int i = 0; i < contour.point_count(); ++i) {
       const cv::Point2d& p = contour.points[static_cast<std::size_t>(i)];
       const double d = std::hypot(p.x - target.x, p.y - target.y);
