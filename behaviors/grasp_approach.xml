@@ -25,6 +25,7 @@
   <output name="left_target" from="generator.left_points" doc="Target grasp points in the left image [u1 v1 u2 v2]"/>
   <output name="right_target" from="generator.right_points" doc="Target grasp points in the right image"/>
   <param name="translation" to="tracker.translation stereo.translation" default="moments" doc="moments, homography or bspline (grasp tracking and stereo translation)"/>
+  <param name="max_opening_m" to="tracker.max_opening_m" default="0.09" doc="Largest grasp searched on the object (m), projected at its depth; below the landmark segment's 105 mm, so that a long object is grasped across, not along; 0: no limit"/>
   <param name="disparity_max_shift_px" to="stereo.disparity_max_shift_px" default="15" doc="Right grasp points checked against the left ones carried by the centroids' disparity (0: off)"/>
   <param name="lost_after_s" to="law.lost_after_s" default="3" doc="The law raises lost after this long without a target (0: never)"/>
   <param name="landmark" to="generator.landmark" default="plugins/control/data/sim_grasp_landmark.xml" doc="Landmark file (scripts/make_sim_landmark.sh)"/>
@@ -44,12 +45,17 @@
     <param name="smoothing" value="exponential"/>  <!-- the rendered contours jitter by a pixel or two -->
     <param name="window_size" value="10"/>
     <param name="hold_circular_grasps" value="true"/>  <!-- along u: the fingers' line of the landmark -->
+    <!-- max_opening_m is projected at the object's depth: the stereo points' once reconstructed,
+         before that the camera's height after pre-positioning (0.28 m + 0.1 m). -->
+    <param name="depth_m" value="0.37"/>
+    <param name="facing_point_contacts" value="true"/>  <!-- triangles: a side against the opposite corner -->
   </component>
 
   <component id="stereo" type="tracking.stereo_translate">
     <param name="reference_side" value="left"/>
   </component>
   <connect from="tracker.grasp" to="stereo.grasp"/>
+  <connect from="stereo.depth_m" to="tracker.depth_m" delay="1"/>
 
   <!-- The generator computes its target once: give it the right grasp once the stereo
        correspondence is consistent (same rows in both images) and steady: a nearly square object
@@ -59,7 +65,9 @@
   <connect from="stereo.points" to="gate.points"/>
   <connect from="tracker.grasp" to="gate.left_grasp"/>
 
-  <component id="generator" type="control.target_generator"/>
+  <component id="generator" type="control.target_generator">
+    <param name="max_turn_deg" value="135"/>  <!-- no half turns of the grasp (docs/control.md, departure 18) -->
+  </component>
   <connect from="tracker.grasp" to="generator.left_grasp"/>
   <connect from="gate.right_grasp" to="generator.right_grasp"/>
   <connect from="tracker.status" to="generator.tracking_status"/>

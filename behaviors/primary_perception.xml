@@ -19,6 +19,7 @@
   <param name="min_object_area" to="extract.min_object_area" doc="Smaller objects are noise"/>
   <param name="criterion" to="select.criterion" doc="largest, smallest, closest or farthest"/>
   <param name="exclude_touching_border" to="select.exclude_touching_border" doc="Skip objects cut by the border"/>
+  <param name="default_reference_px" to="select.default_reference_px" doc="[u v] measured from until the reference has a value; empty: the image centre"/>
   <param name="roi_margin" to="select.roi_margin" doc="Margin of the active-sensing window"/>
 
   <component id="binarize" type="vision.binarize_histogram"/>

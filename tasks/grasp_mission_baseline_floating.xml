@@ -19,20 +19,25 @@
 
   <behavior id="left_perception" file="../behaviors/primary_perception.xml">
     <param name="criterion" value="closest"/>
+    <param name="default_reference_px" value="369.5 322.8"/>
     <param name="polarity" value="light_objects"/>
     <param name="exclude_touching_border" value="true"/>
     <param name="min_object_area" value="400"/>
   </behavior>
   <behavior id="right_perception" file="../behaviors/primary_perception.xml">
     <param name="criterion" value="closest"/>
+    <param name="default_reference_px" value="269.5 322.8"/>
     <param name="polarity" value="light_objects"/>
     <param name="exclude_touching_border" value="true"/>
     <param name="min_object_area" value="400"/>
   </behavior>
   <connect from="head.left" to="left_perception.image"/>
   <connect from="head.right" to="right_perception.image"/>
-  <!-- Each image keeps to the object it selected: closest to its own last centroid (the image
-       centre at first), not the largest, which a distractor may be. -->
+  <!-- Each image keeps to the object it selected: closest to its own last centroid, not the
+       largest, which a distractor may be. At first, closest to where the table under the gripper
+       appears (default_reference_px: the point 0.3 m below the end effector, 0.4 m in front of
+       the cameras, projected through sim_stereo_head.xml: u0 +/- f 0.03/0.4, v0 + f 0.05/0.4),
+       not the image centre: the cameras sit beside the approach axis. -->
   <connect from="left_perception.centroid" to="left_perception.reference" delay="1"/>
   <connect from="right_perception.centroid" to="right_perception.reference" delay="1"/>
   <behavior id="mission" file="../plugins/mission/baselines/behaviors/grasp_mission_baseline.xml">

@@ -68,6 +68,19 @@ TEST_CASE("algorithms 6.3-6.4 measure d_g, d_bl,g, h_bb, w_bb1, w_bb2 and the si
   CHECK(p.box.side == 1);
   CHECK(p.current_box.inclination_rad == Approx(30.0 * std::numbers::pi / 180.0).margin(1e-9));
 
+  SECTION("max_turn_deg: the far side is the base when the near one turns the grasp too far") {
+    // The near side turns the grasp by 180° - 30° = 150°, the far side by 30°.
+    const TargetMeasurement at_140 = measure_target_parameters(testing::sim_head(), views->view, scene_landmark_3d(), 140.0);
+    REQUIRE(at_140.parameters);
+    CHECK(at_140.parameters->grasp.landmark_distance_m == Approx(0.04).margin(1e-9));  // h_bb - d_bl,g
+    CHECK(at_140.parameters->grasp.side == -1);
+    CHECK(at_140.parameters->box.h_m == Approx(0.05).margin(1e-9));
+    const TargetMeasurement at_160 = measure_target_parameters(testing::sim_head(), views->view, scene_landmark_3d(), 160.0);
+    REQUIRE(at_160.parameters);
+    CHECK(at_160.parameters->grasp.landmark_distance_m == Approx(0.01).margin(1e-9));  // 150° is allowed
+    CHECK(at_160.parameters->grasp.side == 1);
+  }
+
   SECTION("grasp points the other way round swap w_bb1, w_bb2 and the sign") {
     testing::PlanarObject o = testing::scene_object();
     std::swap(o.g1, o.g2);

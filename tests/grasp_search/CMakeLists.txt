@@ -9,6 +9,7 @@ add_executable(agarre_grasp_search_tests
   regions_test.cpp
   evaluation_test.cpp
   search_test.cpp
+  facing_point_test.cpp
   description_test.cpp
   degenerate_test.cpp
   brute_force_test.cpp

@@ -132,6 +132,45 @@ TEST_CASE("no object gives no grasp and no status", "[grasp_tracker]") {
   CHECK(rig.signals().empty());
 }
 
+TEST_CASE("with max_opening_m the opening limit follows the depth input", "[grasp_tracker]") {
+  // 0.1 m at 1 m with f = 666.67 px: 66.7 px. The plate is 160 x 60 px: grasped across it.
+  Rig rig("tracking.grasp_tracker", {{"object", "object"}, {"depth_m", "depth_m"}},
+          {{"max_opening_m", "0.1"}, {"depth_m", "1.0"}, {"translation", "moments"}});
+  rig.feed().object = plate(kStart, 0.0);
+  rig.cycle();
+  REQUIRE(status_word(rig) == "new");
+  REQUIRE(rig.out<grasp::SelectedGrasp>("grasp"));
+  CHECK(rig.out<grasp::SelectedGrasp>("grasp")->evaluation.opening_px == Approx(59.0).margin(2.0));
+  CHECK(rig.out<grasp::SelectedGrasp>("grasp")->gripper.max_opening_px == Approx(66.667).margin(0.01));
+
+  rig.feed().depth_m = 2.0;  // twice as far: 33 px, narrower than the plate
+  rig.cycle();
+  CHECK(status_word(rig) == "unstable");
+  REQUIRE(rig.out<grasp::SelectedGrasp>("grasp"));
+  CHECK_FALSE(rig.out<grasp::SelectedGrasp>("grasp")->evaluation.feasible);
+
+  rig.feed().depth_m = -1.0;  // a bad reconstruction: ignored, the last limit kept
+  rig.cycle();
+  CHECK(status_word(rig) == "unstable");
+
+  rig.feed().depth_m = 0.5;  // closer: 133 px, the plate's width fits again, its length still not
+  rig.cycle();
+  CHECK((status_word(rig) == "tracked" || status_word(rig) == "new"));
+  REQUIRE(rig.out<grasp::SelectedGrasp>("grasp"));
+  CHECK(rig.out<grasp::SelectedGrasp>("grasp")->evaluation.feasible);
+  CHECK(rig.out<grasp::SelectedGrasp>("grasp")->evaluation.opening_px < 70.0);
+  CHECK(rig.out<grasp::SelectedGrasp>("grasp")->gripper.max_opening_px == Approx(133.33).margin(0.01));
+}
+
+TEST_CASE("with facing_point_contacts a triangle gets a grasp", "[grasp_tracker]") {
+  Rig rig("tracking.grasp_tracker", kWiring, {{"facing_point_contacts", "true"}});
+  rig.feed().object = triangle();
+  rig.cycle();
+  CHECK(status_word(rig) == "new");
+  REQUIRE(rig.out<grasp::SelectedGrasp>("grasp"));
+  CHECK(rig.out<grasp::SelectedGrasp>("grasp")->evaluation.failing == 1);  // the corner is not flat
+}
+
 TEST_CASE("the translation is chosen by parameter", "[grasp_tracker]") {
   // On the square the moments translation fails (a new search), the homography carries the grasp.
   Rig rig("tracking.grasp_tracker", kWiring, {{"translation", "homography"}});

@@ -53,6 +53,8 @@ TEST_CASE("the left grasp is translated to the right image and reconstructed at 
     REQUIRE(xyz->size() == 6);
     CHECK((*xyz)[2] == Approx(true_depth_m).epsilon(0.04));
     CHECK((*xyz)[5] == Approx(true_depth_m).epsilon(0.04));
+    REQUIRE(rig.out<double>("depth_m"));
+    CHECK(*rig.out<double>("depth_m") == Approx(0.5 * ((*xyz)[2] + (*xyz)[5])));
     REQUIRE(rig.out<std::string>("status"));
     CHECK_THAT(*rig.out<std::string>("status"), Catch::StartsWith("ok: translated by"));
   }
@@ -90,6 +92,7 @@ TEST_CASE("a missing input gives no outputs, swapped images give no 3D points", 
   rig.cycle();
   REQUIRE(rig.out<grasp::SelectedGrasp>("grasp"));
   CHECK_FALSE(rig.out<std::vector<double>>("points"));
+  CHECK_FALSE(rig.out<double>("depth_m"));
   REQUIRE(rig.out<std::string>("status"));
   CHECK_THAT(*rig.out<std::string>("status"), Catch::Contains("no 3D points"));
 }

@@ -32,6 +32,7 @@ void Feeder::step(const StepContext&) {
   if (object) object_.write() = *object;
   if (other_object) other_.write() = *other_object;
   if (grasp) grasp_.write() = *grasp;
+  if (depth_m) depth_.write() = *depth_m;
   if (!image.empty()) {
     Image& out = image_.write();
     out.pixels = image;  // shares the test's matrix: nobody writes into it

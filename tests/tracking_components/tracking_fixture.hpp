@@ -27,6 +27,7 @@ class Feeder final : public Component {
   void step(const StepContext&) override;
   std::optional<vision::ObjectDescription> object, other_object;
   std::optional<grasp::SelectedGrasp> grasp;
+  std::optional<double> depth_m;
   cv::Mat image;
 
  private:
@@ -34,6 +35,7 @@ class Feeder final : public Component {
   Output<vision::ObjectDescription>& other_ = declare_output<vision::ObjectDescription>("other_object", "Another object");
   Output<grasp::SelectedGrasp>& grasp_ = declare_output<grasp::SelectedGrasp>("grasp", "The test's grasp");
   Output<Image>& image_ = declare_output<Image>("image", "The test's grey image");
+  Output<double>& depth_ = declare_output<double>("depth_m", "The test's depth");
 };
 
 using Settings = std::vector<std::pair<std::string, std::string>>;

@@ -112,6 +112,22 @@ TEST_CASE("the selection criteria choose by size and by distance to the referenc
   CHECK(pick("smallest") == cv::Rect(300, 220, 40, 40));
   CHECK(pick("closest") == cv::Rect(300, 220, 40, 40));
   CHECK(pick("farthest") == cv::Rect(40, 40, 100, 100));
+
+  SECTION("default_reference_px replaces the image centre while the reference has no value") {
+    PipelineOptions options;
+    options.settings = {{"select.criterion", "closest"},
+                        {"binarize.polarity", "dark_objects"},
+                        {"select.default_reference_px", "520 400"}};
+    Pipeline p(options);
+    p.cycle(image);
+    REQUIRE(selected(p));
+    CHECK(selected(p)->bounding_box == cv::Rect(500, 380, 60, 60));
+  }
+  SECTION("default_reference_px needs two numbers") {
+    PipelineOptions options;
+    options.settings = {{"select.criterion", "closest"}, {"select.default_reference_px", "520"}};
+    CHECK_THROWS_WITH(Pipeline(options), Catch::Contains("default_reference_px"));
+  }
 }
 
 TEST_CASE("active sensing: later cycles search only the window around the object", "[perception][roi]") {

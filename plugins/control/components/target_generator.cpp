@@ -80,6 +80,12 @@ class TargetGeneratorComponent final : public Component {
     declare_parameter("calibration", calibration_, std::string(),
                       "Stereo head calibration (agarre stereo XML) the landmark and the grasps were seen with; empty: "
                       "the simulated head of sim_stereo_head.xml");
+    declare_parameter("max_turn_deg", max_turn_deg_, 180.0,
+                      "When the base side nearer to the grasp (algorithm 6.3) would turn the grasp by more than this, "
+                      "the other width side is the base (a departure: the four-d.o.f. law cannot follow a half turn); "
+                      "180: the thesis")
+        .range(90.0, 180.0)
+        .units("deg");
   }
 
   Status configure() override {
@@ -92,7 +98,7 @@ class TargetGeneratorComponent final : public Component {
     const LandmarkRead read = read_landmark_file(landmark_);
     if (!read.ok()) return Status::refuse("parameter 'landmark': " + join_sentences(read.errors));
     try {
-      generator_ = std::make_unique<TargetGenerator>(choice.calibration->head, *read.landmark);
+      generator_ = std::make_unique<TargetGenerator>(choice.calibration->head, *read.landmark, max_turn_deg_);
     } catch (const std::invalid_argument& e) {
       return Status::refuse("parameter 'landmark' ('" + landmark_ + "') with parameter 'calibration' ('" +
                             (calibration_.empty() ? std::string("the simulated head") : calibration_) +
@@ -232,6 +238,7 @@ class TargetGeneratorComponent final : public Component {
   std::string landmark_;
   std::string calibration_;
   std::unique_ptr<TargetGenerator> generator_;
+  double max_turn_deg_ = 180.0;
   std::uint64_t computations_ = 0;       // targets computed since start(): the target's `computation`
   std::uint64_t computed_at_cycle_ = 0;  // the cycle of the last computation
   FailureLog failures_{*this};

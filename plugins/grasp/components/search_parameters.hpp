@@ -23,6 +23,15 @@ struct SearchParameterValues {
   double finger_width_m = 0.015;
   double depth_m = 1.0;
   double focal_length_px = 666.67;
+  double max_opening_m = 0.0;  // 0: the opening is max_opening_px
+
+  // The gripper with its largest opening projected at `depth` when max_opening_m is set (the
+  // object grows on the image as the camera approaches it), else the resolved one.
+  GripperModel gripper_at_depth(double depth) const {
+    GripperModel gripper = params.evaluation.gripper;
+    if (max_opening_m > 0.0) gripper.max_opening_px = projected_width_px(max_opening_m, depth, focal_length_px);
+    return gripper;
+  }
 
   // Fills the derived fields of `params` and validates it; the library's message, in the
   // parameters' names, when a value is refused.
@@ -31,6 +40,7 @@ struct SearchParameterValues {
     try {
       params.evaluation.gripper.finger_width_px =
           finger_width_px > 0.0 ? finger_width_px : projected_width_px(finger_width_m, depth_m, focal_length_px);
+      params.evaluation.gripper = gripper_at_depth(depth_m);
       validate(params);
     } catch (const std::invalid_argument& e) {
       return parameter_names(e.what());
@@ -88,7 +98,9 @@ void declare_search_parameters(Declare&& declare, SearchParameterValues& v) {
   declare("finger_width_m", v.finger_width_m, 0.015, "Fingertip width, used when finger_width_px is 0")
       .range(1e-6, 10.0)
       .units("m");
-  declare("depth_m", v.depth_m, 1.0, "Distance from the camera to the object's plane, used when finger_width_px is 0")
+  declare("depth_m", v.depth_m, 1.0,
+          "Distance from the camera to the object's plane, used when finger_width_px is 0 and to project "
+          "max_opening_m (a tracker's depth_m input replaces it once it has a value)")
       .range(1e-3, 1000.0)
       .units("m");
   declare("focal_length_px", v.focal_length_px, 666.67, "Camera focal length in pixels (fx), used when finger_width_px is 0")
@@ -102,6 +114,11 @@ void declare_search_parameters(Declare&& declare, SearchParameterValues& v) {
           "Largest feasible distance between the two contacts on the image (the gripper's opening)")
       .range(0.0, 1e6)
       .units("px");
+  declare("max_opening_m", v.max_opening_m, 0.0,
+          "Largest feasible distance between the two contacts on the object, projected at depth_m like the finger; "
+          "0: max_opening_px")
+      .range(0.0, 100.0)
+      .units("m");
   declare("max_region_turn_deg", v.params.max_region_turn_deg, 20.0,
           "A grasp region ends when its normals' directions spread over more than this (figure 5.4)")
       .range(0.1, 360.0)
@@ -115,6 +132,9 @@ void declare_search_parameters(Declare&& declare, SearchParameterValues& v) {
       .units("contour points");
   declare("exhaustive_refinement", v.params.exhaustive_refinement, false,
           "Refinement: try every pair of points of the two regions (slower, finds better contacts)");
+  declare("facing_point_contacts", v.params.facing_point_contacts, false,
+          "When no two regions give a feasible grasp, pair each region with the contour's point facing it across "
+          "the object (a corner: a triangle's side against its opposite corner); a departure from the thesis");
 }
 
 }  // namespace agarre::grasp

@@ -6,6 +6,7 @@ agarre_add_algorithm_library(agarre_grasp_search ALIAS grasp_search
   src/curvature.cpp
   src/grasp_regions.cpp
   src/compatible_regions.cpp
+  src/facing_point.cpp
   src/grasp_evaluation.cpp
   src/object_frame.cpp
   src/grasp_description.cpp

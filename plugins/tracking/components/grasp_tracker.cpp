@@ -2,12 +2,14 @@
 //
 //            +-------------------------+
 //   object ->|  tracking.grasp_tracker |--> grasp, evaluation (text), status
+//  depth_m ->|                         |
 //            +-------------------------+
 // On the first object (or when nothing is tracked) a grasp is searched; on each later object
 // the last grasp is translated and evaluated, then the tracking window, then a new search, and
 // as a last resort the last grasp is kept as unstable. The grasp carries its evaluation on this
 // object. No object, no outputs. `lost` is raised once when a tracked grasp becomes unstable or
-// none.
+// none. With max_opening_m, the gripper's opening is projected at the object's depth: the
+// depth_m input (the stereo points', fed back) once it has a value, else the depth_m parameter.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -92,6 +94,8 @@ class GraspTrackerComponent final : public Component {
 
   Status start() override {
     tracker_->reset();
+    tracker_->set_gripper(search_.params.evaluation.gripper);
+    applied_depth_m_ = 0.0;
     holding_ = false;
     return Status::success();
   }
@@ -100,6 +104,7 @@ class GraspTrackerComponent final : public Component {
     const vision::ObjectDescription* object = object_.get();
     if (object == nullptr) return;  // nothing seen: no news, the window is kept
     const double time_s = object_.stamp().time_s;
+    follow_depth();
     const TrackingOutput& out = tracker_->step(*object);
     std::string& line = status_.write_at(time_s);
     line.assign(to_string(out.status));
@@ -119,6 +124,16 @@ class GraspTrackerComponent final : public Component {
   }
 
  private:
+  // The opening limit at the object's current depth; a depth that is not positive and finite (a
+  // bad reconstruction) is ignored: the last limit is kept.
+  void follow_depth() {
+    if (search_.max_opening_m <= 0.0) return;
+    const double* depth = depth_.get();
+    if (depth == nullptr || !std::isfinite(*depth) || *depth <= 0.0 || *depth == applied_depth_m_) return;
+    tracker_->set_gripper(search_.gripper_at_depth(*depth));
+    applied_depth_m_ = *depth;
+  }
+
   void write_grasp(const TrackingOutput& out, double time_s) {
     grasp::GraspEvaluation evaluation;  // unstable without a translation: not evaluated on this object
     evaluation.feasible = false;
@@ -126,6 +141,7 @@ class GraspTrackerComponent final : public Component {
     if (out.evaluation) evaluation = *out.evaluation;
     grasp::SelectedGrasp& g = grasp_.write_at(time_s);
     grasp::summarize(*out.grasp, evaluation, g);
+    g.gripper = tracker_->params().search.evaluation.gripper;  // as seen now: the opening follows the depth
     g.point1 = out.point1;  // the smoothed points; the grasp's own with smoothing=none
     g.point2 = out.point2;
     std::string& text = evaluation_.write_at(time_s);
@@ -135,6 +151,11 @@ class GraspTrackerComponent final : public Component {
 
   Input<vision::ObjectDescription>& object_ =
       declare_input<vision::ObjectDescription>("object", "The object of this image of the sequence: contours and moments");
+  Input<double>& depth_ = declare_input<double>(
+      "depth_m",
+      "Distance from the camera to the object (e.g. tracking.stereo_translate's depth_m, fed back with a delay), m; "
+      "with max_opening_m it replaces the depth_m parameter",
+      Presence::optional);
   Output<grasp::SelectedGrasp>& grasp_ = declare_output<grasp::SelectedGrasp>(
       "grasp",
       "The tracked grasp on this object with its evaluation (unstable: the last grasp, failing); points smoothed "
@@ -151,6 +172,7 @@ class GraspTrackerComponent final : public Component {
   bool hold_circular_ = false;
   double circular_angle_deg_ = 0.0;
   std::unique_ptr<GraspTracker> tracker_;
+  double applied_depth_m_ = 0.0;  // the depth the tracker's opening limit was projected at (0: the parameter's)
   bool holding_ = false;  // the last object had a stable grasp: `lost` is raised once per loss
   FailureLog failures_{*this};
 };

@@ -5,10 +5,11 @@
 //                      +---------------------------+
 //   grasp ------------>|                           |--> grasp    grasp.Grasp, on the other image
 //   reference_object ->| tracking.stereo_translate |--> points   vector<double> [X1 Y1 Z1 X2 Y2 Z2], m
-//   object ----------->|                           |--> status   string
+//   object ----------->|                           |--> depth_m  double, their mean Z, m
+//                      |                           |--> status   string
 //                      +---------------------------+
 // Without the three inputs, no outputs. The points are in the left camera's frame and absent
-// when a point cannot be reconstructed (zero or negative disparity).
+// when a point cannot be reconstructed (zero or negative disparity), and depth_m with them.
 #include <memory>
 #include <string>
 #include <vector>
@@ -95,6 +96,7 @@ class StereoTranslate final : public Component {
       std::vector<double>& xyz = points_.write_at(time_s);
       xyz.clear();
       for (const auto* r : {&stereo.point1, &stereo.point2}) xyz.insert(xyz.end(), r->point_m.data(), r->point_m.data() + 3);
+      depth_.write_at(time_s) = 0.5 * (stereo.point1.point_m.z() + stereo.point2.point_m.z());
       line += ", depth " + std::to_string(stereo.point1.point_m.z()) + " m and " + std::to_string(stereo.point2.point_m.z()) + " m";
     } else {
       line += "; no 3D points: " + std::string(vision::to_string(stereo.point1.ok() ? stereo.point2.status : stereo.point1.status));
@@ -113,6 +115,8 @@ class StereoTranslate final : public Component {
       "grasp", "The grasp on the other image's object, evaluated there with the default thresholds");
   Output<std::vector<double>>& points_ = declare_output<std::vector<double>>(
       "points", "The 3D grasp points [X1 Y1 Z1 X2 Y2 Z2] in the left camera's frame (m); absent when not reconstructed");
+  Output<double>& depth_ = declare_output<double>(
+      "depth_m", "Mean depth of the two 3D grasp points along the left camera's optical axis (m); absent without the points");
   Output<std::string>& status_ = declare_output<std::string>("status", "ok or failed, and a sentence");
 
   std::string translation_;

@@ -7,9 +7,12 @@
 //   reference ->|  select_object  |
 //               +-----------------+
 // `reference` (optional) is the point the closest/farthest criteria measure from; unconnected
-// or absent, the image centre (as in the thesis). Feeding back `centroid` through a delayed
+// or absent, default_reference_px, or the image centre (as in the thesis). Feeding back `centroid` through a delayed
 // connection follows the object seen last cycle.
 #include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "agarre/plugin.hpp"
 #include "agarre/types/image.hpp"
@@ -51,10 +54,17 @@ class SelectObject final : public Component {
     declare_parameter("roi_growth", roi_growth_, 0.25,
                       "Fraction of the bounding box's size added on every side (room for the object to move)")
         .range(0.0, 10.0);
+    declare_parameter("default_reference_px", default_reference_, std::vector<double>{},
+                      "[u v]: the point the closest/farthest criteria measure from while the reference input has no "
+                      "value (e.g. where the table under the gripper appears); empty: the image centre")
+        .units("px");
   }
 
   Status configure() override {
     params_.criterion = parse_criterion(criterion_);
+    if (!default_reference_.empty() && default_reference_.size() != 2)
+      return Status::refuse("parameter 'default_reference_px' needs two numbers [u v], got " +
+                            std::to_string(default_reference_.size()));
     return Status::success();
   }
 
@@ -62,7 +72,12 @@ class SelectObject final : public Component {
     const ObjectList* list = objects_.get();
     if (!list) return;  // nothing was looked at: no news, not a loss
     const cv::Point2d* reference = reference_.get();
-    const auto index = select_object(*list, params_, reference ? std::optional(*reference) : std::nullopt);
+    std::optional<cv::Point2d> point;
+    if (reference != nullptr)
+      point = *reference;
+    else if (default_reference_.size() == 2)
+      point = cv::Point2d(default_reference_[0], default_reference_[1]);
+    const auto index = select_object(*list, params_, point);
     if (!index) {
       if (seen_) ctx.raise(signal::lost, "no object qualifies in the region searched");
       seen_ = false;
@@ -86,6 +101,7 @@ class SelectObject final : public Component {
       "roi", "Window around the selected object for the next cycle (connect with delay=\"1\" to a sensor's roi)");
   std::string criterion_;
   SelectionParams params_;
+  std::vector<double> default_reference_;
   int roi_margin_;
   double roi_growth_;
   bool seen_ = false;  // an object was selected last time a list came: `lost` is raised once per loss

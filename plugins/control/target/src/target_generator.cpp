@@ -73,15 +73,19 @@ CameraTarget target_in(const vision::CameraIntrinsics& camera, const LandmarkSeg
 
 }  // namespace
 
-TargetGenerator::TargetGenerator(vision::StereoHead head, LandmarkImage landmark)
+TargetGenerator::TargetGenerator(vision::StereoHead head, LandmarkImage landmark, double max_turn_deg)
     : head_(std::move(head)),
       left_landmark_(recovered(head_, landmark, vision::CameraSide::left)),
-      right_landmark_(recovered(head_, landmark, vision::CameraSide::right)) {}
+      right_landmark_(recovered(head_, landmark, vision::CameraSide::right)),
+      max_turn_deg_(max_turn_deg) {
+  if (!(max_turn_deg >= 90.0 && max_turn_deg <= 180.0))
+    throw std::invalid_argument("max_turn_deg must be in [90, 180] degrees, got " + std::to_string(max_turn_deg));
+}
 
 void TargetGenerator::reset() { output_ = TargetGeneratorOutput{}; }
 
 void TargetGenerator::compute(const GraspView& view) {
-  TargetMeasurement m = measure_target_parameters(head_, view, left_landmark_);  // algorithms 6.3, 6.4
+  TargetMeasurement m = measure_target_parameters(head_, view, left_landmark_, max_turn_deg_);  // algorithms 6.3, 6.4
   if (!m.parameters) {
     output_ = TargetGeneratorOutput{};
     output_.status = TargetStatus::failed;

@@ -1,6 +1,7 @@
 #include "agarre/control/target_measurement.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/Geometry>
 
@@ -30,7 +31,7 @@ constexpr double kBaseTieFraction = 0.05;  // of the sum of the two distances
 }  // namespace
 
 TargetMeasurement measure_target_parameters(const vision::StereoHead& head, const GraspView& view,
-                                            const LandmarkSegment& left_landmark) {
+                                            const LandmarkSegment& left_landmark, double max_turn_deg) {
   TargetMeasurement out;
   // d_g1,2 from the reconstructed grasp points (algorithm 6.3, first block).
   const vision::Reconstruction g1 = vision::reconstruct(head, view.g1.left, view.g1.right, vision::CameraSide::left);
@@ -66,13 +67,23 @@ TargetMeasurement measure_target_parameters(const vision::StereoHead& head, cons
   t.base_side = d0 <= d1 ? 0 : 1;
   // A grasp across the middle of its box (a disk, a bar held at its centre) has no nearer side.
   // Either may be the base; the one whose target needs the smaller turn of the grasp is taken,
-  // not the one a pixel of noise makes nearer (a departure: docs/control.md).
-  if (std::abs(d0 - d1) <= kBaseTie_m + kBaseTieFraction * (d0 + d1)) {
-    const Eigen::Vector3d towards_side0 = 0.5 * (c[0] + c[1]) - 0.5 * (c[3] + c[2]);
-    const double orientation0 = (t.g2_m - t.g1_m).cross(towards_side0).z();
-    const int side0 = (orientation0 > 0.0 ? 1 : -1) * left_landmark.handedness();
-    t.base_side = side0 * left_landmark.direction.dot(t.g1_m - t.g2_m) >= 0.0 ? 0 : 1;
-  }
+  // not the one a pixel of noise makes nearer. So is it when the nearer side's target would turn
+  // the grasp by more than max_turn_deg (departures 15 and 18: docs/control.md).
+  // The side whose target keeps point 1 on the side it is now: a turn of at most 90°.
+  const Eigen::Vector3d towards_side0 = 0.5 * (c[0] + c[1]) - 0.5 * (c[3] + c[2]);
+  const double orientation0 = (t.g2_m - t.g1_m).cross(towards_side0).z();
+  const int side0 = (orientation0 > 0.0 ? 1 : -1) * left_landmark.handedness();
+  const double along_landmark = left_landmark.direction.dot(t.g1_m - t.g2_m);
+  const int smaller_turn_side = side0 * along_landmark >= 0.0 ? 0 : 1;
+  // The cosine of that smaller turn; the other side turns by 180° minus it.
+  const double smaller_turn_cosine = std::abs(along_landmark) / grasp_size;
+  const bool tie = std::abs(d0 - d1) <= kBaseTie_m + kBaseTieFraction * (d0 + d1);
+  // The nearer side's turn is 180° minus the smaller one: more than max_turn_deg when the smaller
+  // is less than 180° - max_turn_deg. The four-d.o.f. law cannot follow a turn of about 180° (the
+  // error has no rotation in it) and a two-finger gripper never needs one.
+  const bool nearer_turns_too_far =
+      max_turn_deg < 180.0 && smaller_turn_cosine > std::cos((180.0 - max_turn_deg) * std::numbers::pi / 180.0);
+  if (tie || nearer_turns_too_far) t.base_side = smaller_turn_side;
   const Line3& base = width_sides[static_cast<std::size_t>(t.base_side)];
   const std::array<Eigen::Vector3d, 2> base_ends =
       t.base_side == 0 ? std::array<Eigen::Vector3d, 2>{c[0], c[1]} : std::array<Eigen::Vector3d, 2>{c[3], c[2]};

@@ -1,5 +1,7 @@
 #include "agarre/grasp/grasp_search.hpp"
 
+#include "agarre/grasp/facing_point.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -42,6 +44,11 @@ GraspSearcher::GraspSearcher(SearchParams params) : params_(params) {
   k_ = effective_k(params_.evaluation);
 }
 
+void GraspSearcher::set_gripper(const GripperModel& gripper) {
+  validate(gripper);
+  params_.evaluation.gripper = gripper;
+}
+
 namespace {
 
 // Offset j (0 <= j < region.count) of the region's point nearest to the line {p : p . across = s}.
@@ -59,14 +66,58 @@ int nearest_to_line(const std::vector<cv::Point2d>& points, const GraspRegion& r
   return best;
 }
 
+// Contact points tried on one side: `count` consecutive points of contour `contour` from P = `first`.
+struct ContactRange {
+  int contour = 0;
+  int first = 0;
+  int count = 0;
+};
+
+// The points of a region tried in the refinement: those within refine_radius_points of its point
+// nearest to the line {p : p . across = s}; all of them with exhaustive_refinement.
+ContactRange refinement_range(const SearchParams& params, const std::vector<cv::Point2d>& points,
+                              const GraspRegion& region, cv::Point2d across, double s) {
+  const int n = static_cast<int>(points.size());
+  if (params.exhaustive_refinement) return {region.contour, region.first, region.count};
+  const int middle = nearest_to_line(points, region, across, s);
+  const int low = std::max(0, middle - params.refine_radius_points);
+  const int high = std::min(region.count - 1, middle + params.refine_radius_points);
+  return {region.contour, region.point(low, n), high - low + 1};
+}
+
+// Steps 3 and 4 on two ranges: every pair evaluated, the best kept (better()) in `best`'s
+// contacts, points and evaluation. False when no pair could be evaluated.
+bool best_contacts(const vision::ObjectDescription& object, const std::vector<std::vector<PointGeometry>>& geometry,
+                   const EvaluationParams& params, ContactRange a, ContactRange b, GraspCandidate& best) {
+  const auto& points_a = object.contours[a.contour].points;
+  const auto& points_b = object.contours[b.contour].points;
+  const int na = static_cast<int>(points_a.size());
+  const int nb = static_cast<int>(points_b.size());
+  bool found = false;
+  for (int ja = 0; ja < a.count; ++ja) {
+    const int pa = (a.first + ja) % na;
+    for (int jb = 0; jb < b.count; ++jb) {
+      const int pb = (b.first + jb) % nb;
+      const auto evaluation = evaluate_contacts(points_a[pa], geometry[a.contour][pa], points_b[pb],
+                                                geometry[b.contour][pb], object.moments.centroid, params);
+      if (!evaluation || (found && !better(*evaluation, best.evaluation))) continue;
+      found = true;
+      best.evaluation = *evaluation;
+      best.first = {a.contour, pa};
+      best.second = {b.contour, pb};
+      best.point1 = points_a[pa];
+      best.point2 = points_b[pb];
+    }
+  }
+  return found;
+}
+
 }  // namespace
 
 GraspCandidate GraspSearcher::refine(const vision::ObjectDescription& object, const GraspRegion& a,
                                      const GraspRegion& b, int region_a, int region_b) const {
   const auto& points_a = object.contours[a.contour].points;
   const auto& points_b = object.contours[b.contour].points;
-  const int na = static_cast<int>(points_a.size());
-  const int nb = static_cast<int>(points_b.size());
   // The neighbourhood is centred where the regions face each other: on the grasp line, along
   // the pair's mean normal, through the part of the regions that is confronted, as close to
   // the centroid as that part allows (the centres of long regions that only partly face each
@@ -78,36 +129,34 @@ GraspCandidate GraspSearcher::refine(const vision::ObjectDescription& object, co
   const Extent extent_b = region_extent(b, points_b, across);
   const double low = std::max(extent_a.low, extent_b.low), high = std::min(extent_a.high, extent_b.high);
   const double target = low <= high ? std::clamp(object.moments.centroid.dot(across), low, high) : 0.5 * (low + high);
-  const auto range = [&](const std::vector<cv::Point2d>& points, const GraspRegion& r) {
-    if (params_.exhaustive_refinement) return std::pair{0, r.count - 1};
-    const int middle = nearest_to_line(points, r, across, target);
-    return std::pair{std::max(0, middle - params_.refine_radius_points),
-                     std::min(r.count - 1, middle + params_.refine_radius_points)};
-  };
-  const auto [ja_low, ja_high] = range(points_a, a);
-  const auto [jb_low, jb_high] = range(points_b, b);
   GraspCandidate best;
-  best.region1 = region_a;
+  const bool found = best_contacts(object, geometry_, params_.evaluation,
+                                   refinement_range(params_, points_a, a, across, target),
+                                   refinement_range(params_, points_b, b, across, target), best);
+  best.region1 = found ? region_a : -1;
   best.region2 = region_b;
-  bool found = false;
-  for (int ja = ja_low; ja <= ja_high; ++ja) {
-    const int pa = a.point(ja, na);
-    for (int jb = jb_low; jb <= jb_high; ++jb) {
-      const int pb = b.point(jb, nb);
-      const auto evaluation = evaluate_contacts(points_a[pa], geometry_[a.contour][pa], points_b[pb],
-                                                geometry_[b.contour][pb], object.moments.centroid,
-                                                params_.evaluation);
-      if (!evaluation || (found && !better(*evaluation, best.evaluation))) continue;
-      found = true;
-      best.evaluation = *evaluation;
-      best.first = {a.contour, pa};
-      best.second = {b.contour, pb};
-      best.point1 = points_a[pa];
-      best.point2 = points_b[pb];
-    }
-  }
-  if (!found) best.region1 = -1;
   return best;
+}
+
+void GraspSearcher::add_facing_point_candidates(const vision::ObjectDescription& object, SearchResult& result) const {
+  const auto& points = object.external().points;
+  const int n = static_cast<int>(points.size());
+  const int radius = params_.exhaustive_refinement ? n / 2 : params_.refine_radius_points;
+  for (int r = 0; r < static_cast<int>(result.regions.size()); ++r) {
+    const GraspRegion& region = result.regions[r];
+    const std::optional<int> corner = facing_point(object, region);
+    if (!corner) continue;
+    const cv::Point2d across(-region.inward_normal.y, region.inward_normal.x);
+    const int corner_count = std::min(n, 2 * radius + 1);
+    GraspCandidate candidate;
+    if (!best_contacts(object, geometry_, params_.evaluation,
+                       refinement_range(params_, points, region, across, points[*corner].dot(across)),
+                       {0, (*corner - corner_count / 2 + n) % n, corner_count}, candidate))
+      continue;
+    candidate.region1 = r;
+    candidate.region2 = -1;  // a point, not a region
+    result.candidates.push_back(candidate);
+  }
 }
 
 SearchStatus GraspSearcher::search(const vision::ObjectDescription& object, SearchResult& result) {
@@ -149,6 +198,10 @@ SearchStatus GraspSearcher::search(const vision::ObjectDescription& object, Sear
         refine(object, result.regions[pair.first], result.regions[pair.second], pair.first, pair.second);
     if (candidate.region1 >= 0) result.candidates.push_back(candidate);
   }
+  // A flat side against the point facing it, when the pairs of regions gave no feasible grasp.
+  const auto feasible = [](const GraspCandidate& c) { return c.evaluation.feasible; };
+  if (params_.facing_point_contacts && std::none_of(result.candidates.begin(), result.candidates.end(), feasible))
+    add_facing_point_candidates(object, result);
   if (result.candidates.empty()) {
     fail(result, SearchStatus::no_compatible_pair,
          std::to_string(result.regions.size()) +

@@ -42,6 +42,11 @@ void GraspTracker::reset() {
   output_ = {};
 }
 
+void GraspTracker::set_gripper(const grasp::GripperModel& gripper) {
+  searcher_.set_gripper(gripper);
+  params_.search.evaluation.gripper = gripper;
+}
+
 bool GraspTracker::stable(const std::optional<grasp::GraspEvaluation>& evaluation) const {
   return evaluation && evaluation->feasible && evaluation->failing <= params_.evaluation_tolerance;
 }

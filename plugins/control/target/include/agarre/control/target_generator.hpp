@@ -69,7 +69,8 @@ class TargetGenerator final {
  public:
   // Throws std::invalid_argument when the head is unusable or the landmark cannot be
   // recovered in either camera (the message says why).
-  TargetGenerator(vision::StereoHead head, LandmarkImage landmark);
+  // max_turn_deg: see measure_target_parameters (180: the thesis's base side).
+  TargetGenerator(vision::StereoHead head, LandmarkImage landmark, double max_turn_deg = 180.0);
 
   const TargetGeneratorOutput& step(const TargetGeneratorInput& input);
   void reset();  // forget the held target
@@ -85,6 +86,7 @@ class TargetGenerator final {
   vision::StereoHead head_;
   LandmarkSegment left_landmark_;
   LandmarkSegment right_landmark_;
+  double max_turn_deg_ = 180.0;
   TargetGeneratorOutput output_;
 };
 

@@ -32,8 +32,10 @@ struct TargetMeasurement {
 // All in the left camera frame. The sign keeps the object's handedness: the target grasp and box
 // are a rotation of the current ones in their plane, never a mirror image (the thesis's
 // substitution of grasp point 1 into the line l_gl,bl, with the line oriented by the landmark's
-// handedness; docs/control.md).
+// handedness; docs/control.md). The base is the width side nearer to the grasp (algorithm 6.3),
+// except on a tie, and when its target would turn the grasp by more than `max_turn_deg` (180:
+// never, the thesis): then the side needing the smaller turn (docs/control.md, departures 15, 18).
 TargetMeasurement measure_target_parameters(const vision::StereoHead& head, const GraspView& view,
-                                            const LandmarkSegment& left_landmark);
+                                            const LandmarkSegment& left_landmark, double max_turn_deg = 180.0);
 
 }  // namespace agarre::control

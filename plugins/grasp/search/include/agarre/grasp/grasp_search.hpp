@@ -28,6 +28,10 @@ struct SearchParams {
   // Exhaustive tries every point of both regions.
   int refine_radius_points = 8;
   bool exhaustive_refinement = false;
+  // A departure from the thesis (docs/grasp-search.md "Corner contacts"): when no pair of regions
+  // gives a feasible grasp, each region is also paired with the external contour's point facing
+  // it (facing_point.hpp), refined over refine_radius_points on both sides.
+  bool facing_point_contacts = false;
 };
 
 // Throws std::invalid_argument naming the parameter when a value is out of range.
@@ -39,7 +43,7 @@ struct GraspCandidate {
   cv::Point2d point1, point2;
   GraspEvaluation evaluation;
   int region1 = -1;  // indices into SearchResult::regions (-1: not from regions, brute force)
-  int region2 = -1;
+  int region2 = -1;  // -1 also: a region's facing point (SearchParams::facing_point_contacts)
 };
 
 enum class SearchStatus {
@@ -68,10 +72,15 @@ class GraspSearcher final {
   // Overwrites `result` (buffers reused) and returns its status.
   SearchStatus search(const vision::ObjectDescription& object, SearchResult& result);
   const SearchParams& params() const { return params_; }
+  // The gripper as seen now (its opening in pixels changes with the depth of the object); k,
+  // derived from the finger width at construction, is kept. Throws std::invalid_argument when
+  // the model is not usable, leaving the searcher unchanged.
+  void set_gripper(const GripperModel& gripper);
 
  private:
   GraspCandidate refine(const vision::ObjectDescription& object, const GraspRegion& a, const GraspRegion& b,
                         int region_a, int region_b) const;
+  void add_facing_point_candidates(const vision::ObjectDescription& object, SearchResult& result) const;
 
   SearchParams params_;
   int k_ = 1;

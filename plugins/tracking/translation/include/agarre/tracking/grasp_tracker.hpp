@@ -63,6 +63,9 @@ class GraspTracker final {
   // evaluation), else the last grasp on its own object with no evaluation.
   const TrackingOutput& step(const vision::ObjectDescription& object);
   void reset();
+  // The gripper for the next steps' evaluations and searches (its opening in pixels follows the
+  // object's depth); throws std::invalid_argument when not usable, leaving the tracker unchanged.
+  void set_gripper(const grasp::GripperModel& gripper);
 
   const std::deque<grasp::GraspDescription>& window() const { return window_; }
   const TrackerParams& params() const { return params_; }
