@@ -12,8 +12,8 @@
      contacts, states), ${out}/mission.avi (the annotated stereo views) and, with the out option,
      the run report ${out}/report.json; ${out} is that folder, out/grasp_mission without it.
      The grasp is tracked with the B-spline translation (translation="bspline" below): with the
-     moments the tracked grasp points wander by about 10 px along the object here and the law
-     never settles (docs in /work/notes/report_mission.md).
+     moments the tracked grasp points wander along the object and the law settles less often
+     (docs/mission.md: 27 of 44 objects against 42 in the campaign).
      Variants, XML only: grasp_mission_floating.xml (the floating gripper), grasp_mission_moments.xml,
      grasp_mission_homography_6dof.xml, grasp_mission_otsu.xml. -->
 <task name="grasp_mission" doc="Grasps the scene's object with the simulated arm from rendered stereo images and lifts it.">
