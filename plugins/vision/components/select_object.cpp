@@ -65,6 +65,8 @@ class SelectObject final : public Component {
     if (!default_reference_.empty() && default_reference_.size() != 2)
       return Status::refuse("parameter 'default_reference_px' needs two numbers [u v], got " +
                             std::to_string(default_reference_.size()));
+    default_point_.reset();
+    if (default_reference_.size() == 2) default_point_ = cv::Point2d(default_reference_[0], default_reference_[1]);
     return Status::success();
   }
 
@@ -72,12 +74,7 @@ class SelectObject final : public Component {
     const ObjectList* list = objects_.get();
     if (!list) return;  // nothing was looked at: no news, not a loss
     const cv::Point2d* reference = reference_.get();
-    std::optional<cv::Point2d> point;
-    if (reference != nullptr)
-      point = *reference;
-    else if (default_reference_.size() == 2)
-      point = cv::Point2d(default_reference_[0], default_reference_[1]);
-    const auto index = select_object(*list, params_, point);
+    const auto index = select_object(*list, params_, reference ? std::optional(*reference) : default_point_);
     if (!index) {
       if (seen_) ctx.raise(signal::lost, "no object qualifies in the region searched");
       seen_ = false;
@@ -102,6 +99,7 @@ class SelectObject final : public Component {
   std::string criterion_;
   SelectionParams params_;
   std::vector<double> default_reference_;
+  std::optional<cv::Point2d> default_point_;  // default_reference_px as a point, set at configure
   int roi_margin_;
   double roi_growth_;
   bool seen_ = false;  // an object was selected last time a list came: `lost` is raised once per loss

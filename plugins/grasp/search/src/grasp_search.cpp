@@ -141,13 +141,15 @@ GraspCandidate GraspSearcher::refine(const vision::ObjectDescription& object, co
 void GraspSearcher::add_facing_point_candidates(const vision::ObjectDescription& object, SearchResult& result) const {
   const auto& points = object.external().points;
   const int n = static_cast<int>(points.size());
+  // The contour points tried around the facing point: refine_radius_points on each side, the
+  // whole contour with exhaustive_refinement.
   const int radius = params_.exhaustive_refinement ? n / 2 : params_.refine_radius_points;
+  const int corner_count = std::min(n, 2 * radius + 1);
   for (int r = 0; r < static_cast<int>(result.regions.size()); ++r) {
     const GraspRegion& region = result.regions[r];
     const std::optional<int> corner = facing_point(object, region);
     if (!corner) continue;
     const cv::Point2d across(-region.inward_normal.y, region.inward_normal.x);
-    const int corner_count = std::min(n, 2 * radius + 1);
     GraspCandidate candidate;
     if (!best_contacts(object, geometry_, params_.evaluation,
                        refinement_range(params_, points, region, across, points[*corner].dot(across)),
