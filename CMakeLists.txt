@@ -21,6 +21,8 @@ option(AGARRE_WITH_SIM "Build the Bullet simulation and its plugin (needs the vi
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AgarreWarnings)
+include(AgarreBuildTools)
+include(AgarrePrecompiledHeaders)
 
 # Every plugin lands in one folder of the build tree so that the build tree is a
 # working search path (`agarre run` from the build tree finds in-tree plugins).
@@ -39,6 +41,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core)
 
 include(AgarrePlugin)
 include(AgarreAlgorithmLibrary)
+include(AgarrePathDefinitions)
 
 add_subdirectory(framework)
 add_subdirectory(plugins)
@@ -59,6 +62,9 @@ endif()
 if(AGARRE_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+
+# Last, when every target exists: each reuses one of the shared precompiled headers.
+agarre_use_precompiled_headers()
 
 install(DIRECTORY behaviors/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/behaviors)
 install(DIRECTORY tasks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/tasks)

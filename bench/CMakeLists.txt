@@ -1,9 +1,18 @@
 # Benchmarks of issue 2 (Google Benchmark); results and commands in docs/benchmarks.md.
 # They load the in-tree plugins from the build tree's plugin folder.
+
+# The build tree's paths for the benchmarks (bench_paths.hpp): the plugin folder, an absolute
+# path, is compiled into bench_paths.cpp alone, so that the benchmark sources carry no path in
+# their definitions (cmake/AgarrePathDefinitions.cmake).
+add_library(agarre_bench_support STATIC bench_paths.cpp)
+target_include_directories(agarre_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+agarre_path_definitions(agarre_bench_support SOURCES bench_paths.cpp
+  DEFINITIONS AGARRE_BENCH_PLUGIN_DIR="${AGARRE_BUILD_PLUGIN_DIR}")
+agarre_set_warnings(agarre_bench_support)
+
 function(agarre_add_benchmark NAME)
   add_executable(${NAME} ${ARGN})
-  target_link_libraries(${NAME} PRIVATE agarre::framework benchmark::benchmark)
-  target_compile_definitions(${NAME} PRIVATE AGARRE_BENCH_PLUGIN_DIR="${AGARRE_BUILD_PLUGIN_DIR}")
+  target_link_libraries(${NAME} PRIVATE agarre::framework agarre_bench_support benchmark::benchmark)
   agarre_set_warnings(${NAME})
   add_dependencies(${NAME} agarre_demo)
 endfunction()

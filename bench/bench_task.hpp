@@ -7,6 +7,7 @@
 
 #include "agarre/host/task.hpp"
 #include "agarre/host/xml_loader.hpp"
+#include "bench_paths.hpp"
 
 namespace agarre::bench {
 
@@ -19,7 +20,7 @@ struct LoadedTask {
 inline LoadedTask load_task(const std::string& xml, const std::string& name) {
   LoadedTask l;
   l.host = std::make_unique<PluginHost>();
-  l.host->add_search_path(AGARRE_BENCH_PLUGIN_DIR);
+  l.host->add_search_path(plugin_dir());
   const TaskDef def = load_task_text(xml, name, l.diags);
   l.host->discover(l.diags);
   l.task = Task::build(def, *l.host, {}, l.diags);

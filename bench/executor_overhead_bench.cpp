@@ -11,6 +11,7 @@
 #include "agarre/host/executor.hpp"
 #include "agarre/host/task.hpp"
 #include "agarre/host/xml_loader.hpp"
+#include "bench_paths.hpp"
 
 namespace {
 
@@ -38,7 +39,7 @@ struct GainChain {
 std::unique_ptr<GainChain> load_gain_chain(benchmark::State& state) {
   auto chain = std::make_unique<GainChain>();
   Diagnostics diags;
-  chain->host.add_search_path(AGARRE_BENCH_PLUGIN_DIR);
+  chain->host.add_search_path(agarre::bench::plugin_dir());
   const TaskDef def = load_task_text(gain_chain_xml(), "gain_chain.xml", diags);
   chain->host.discover(diags);
   chain->task = Task::build(def, chain->host, {}, diags);

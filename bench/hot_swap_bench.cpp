@@ -30,6 +30,7 @@
 #include "agarre/host/hot_swap.hpp"
 #include "agarre/host/task.hpp"
 #include "agarre/host/xml_loader.hpp"
+#include "bench_paths.hpp"
 
 namespace {
 
@@ -59,7 +60,7 @@ class DemoCopy {
  public:
   DemoCopy() : dir_(fs::temp_directory_path() / ("agarre_bench_hot_swap_" + std::to_string(::getpid()))) {
     fs::create_directories(dir_);
-    fs::copy_file(fs::path(AGARRE_BENCH_PLUGIN_DIR) / "agarre_demo.so", dir_ / "agarre_demo.so",
+    fs::copy_file(fs::path(agarre::bench::plugin_dir()) / "agarre_demo.so", dir_ / "agarre_demo.so",
                   fs::copy_options::overwrite_existing);
   }
   ~DemoCopy() {

@@ -11,6 +11,7 @@
 
 #include "agarre/host/task.hpp"
 #include "agarre/host/xml_loader.hpp"
+#include "bench_paths.hpp"
 
 namespace {
 
@@ -122,7 +123,7 @@ void BM_ParseTask200(benchmark::State& state) {
 void BM_LoadAndBuildTask200(benchmark::State& state) {
   const auto& g = generated();
   PluginHost host;
-  host.add_search_path(AGARRE_BENCH_PLUGIN_DIR);
+  host.add_search_path(agarre::bench::plugin_dir());
   Diagnostics discovery;
   host.discover(discovery);
   for (auto _ : state) {
@@ -138,7 +139,7 @@ void BM_DiscoverLoadAndBuildTask200(benchmark::State& state) {
   const auto& g = generated();
   for (auto _ : state) {
     PluginHost host;
-    host.add_search_path(AGARRE_BENCH_PLUGIN_DIR);
+    host.add_search_path(agarre::bench::plugin_dir());
     Diagnostics diags;
     host.discover(diags);
     const TaskDef def = load_task_text(g.text(), g.path(), diags);

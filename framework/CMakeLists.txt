@@ -27,9 +27,13 @@ target_include_directories(agarre_framework PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(agarre_framework PUBLIC cxx_std_20)
 # Boost.DLL on std::filesystem: no boost_filesystem link dependency (PLATFORM_NOTES).
+# The plugin folder relative to the executable's folder (a relative path: on the whole target).
 target_compile_definitions(agarre_framework PRIVATE BOOST_DLL_USE_STD_FS
-  AGARRE_INSTALL_PLUGIN_DIR_ABS="${CMAKE_INSTALL_FULL_LIBDIR}/agarre/plugins"
   AGARRE_PLUGIN_DIR_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/agarre/plugins")
+# The installed plugin folder, absolute (the last default search path): only in the file that
+# uses it (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_framework SOURCES src/host/plugin_host.cpp
+  DEFINITIONS AGARRE_INSTALL_PLUGIN_DIR_ABS="${CMAKE_INSTALL_FULL_LIBDIR}/agarre/plugins")
 target_link_libraries(agarre_framework
   PUBLIC Boost::headers opencv_core Threads::Threads
   PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json spdlog::spdlog ${CMAKE_DL_LIBS})

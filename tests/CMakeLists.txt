@@ -1,11 +1,20 @@
 # Test suite (Catch2 2.x). Each folder owns its CMakeLists; all tests register with CTest.
 include(Catch)
 
-# Shared test support: Catch2 main and helpers to load tasks against the in-tree plugins.
-add_library(agarre_test_support STATIC support/catch_main.cpp support/test_support.cpp)
+# Catch2's main, compiled once for every test executable (each links it).
+add_library(agarre_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(agarre_catch_main PUBLIC Catch2::Catch2)
+agarre_set_warnings(agarre_catch_main)
+
+# Shared test support: helpers to load tasks against the in-tree plugins.
+add_library(agarre_test_support STATIC support/test_support.cpp)
 target_include_directories(agarre_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(agarre_test_support PUBLIC agarre::framework Catch2::Catch2)
-target_compile_definitions(agarre_test_support PUBLIC
+target_link_libraries(agarre_test_support PUBLIC agarre_catch_main agarre::framework Catch2::Catch2)
+# The build's plugin folder, the source tree root and the tests' binary folder: absolute paths,
+# given to test_support.cpp alone; tests ask it for them (plugin_dir(), source_dir(),
+# test_binary_dir() in test_support.hpp), so that no test source carries a path in its
+# definitions (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_test_support SOURCES support/test_support.cpp DEFINITIONS
   AGARRE_TEST_PLUGIN_DIR="${AGARRE_BUILD_PLUGIN_DIR}"
   AGARRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AGARRE_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

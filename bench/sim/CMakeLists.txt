@@ -4,7 +4,10 @@
 if(TARGET agarre::sim_geometry)
   add_executable(agarre_bench_sim_geometry geometry_bench.cpp)
   target_link_libraries(agarre_bench_sim_geometry PRIVATE agarre::sim_geometry benchmark::benchmark_main)
-  target_compile_definitions(agarre_bench_sim_geometry PRIVATE AGARRE_SIM_OBJECTS_DIR="${PROJECT_SOURCE_DIR}/sim/objects")
+  # The object library (sim/objects): an absolute path, only on the file that uses it
+  # (cmake/AgarrePathDefinitions.cmake).
+  agarre_path_definitions(agarre_bench_sim_geometry SOURCES geometry_bench.cpp
+    DEFINITIONS AGARRE_SIM_OBJECTS_DIR="${PROJECT_SOURCE_DIR}/sim/objects")
   agarre_set_warnings(agarre_bench_sim_geometry)
 endif()
 
@@ -17,9 +20,12 @@ if(TARGET agarre::sim_render)
 endif()
 
 if(TARGET agarre::sim_physics AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics_bench.cpp)
-  # AGARRE_SIM_ROBOTS_DIR comes from agarre::sim_physics (PUBLIC).
   add_executable(agarre_bench_sim_physics physics_bench.cpp)
   target_link_libraries(agarre_bench_sim_physics PRIVATE agarre::sim_physics benchmark::benchmark)
+  # The arm's URDF folder (sim/robots): an absolute path, only on the file that uses it
+  # (cmake/AgarrePathDefinitions.cmake).
+  agarre_path_definitions(agarre_bench_sim_physics SOURCES physics_bench.cpp
+    DEFINITIONS AGARRE_SIM_ROBOTS_DIR="${AGARRE_SIM_DIR}/robots")
   agarre_set_warnings(agarre_bench_sim_physics)
 endif()
 

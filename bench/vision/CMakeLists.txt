@@ -8,5 +8,8 @@ agarre_set_warnings(agarre_vision_perception_bench)
 agarre_add_benchmark(agarre_bench_perception_task perception_task_bench.cpp)
 target_include_directories(agarre_bench_perception_task PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(agarre_bench_perception_task PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
-target_compile_definitions(agarre_bench_perception_task PRIVATE AGARRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The source tree root (for behaviors/): an absolute path, only on the file that uses it
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_bench_perception_task SOURCES perception_task_bench.cpp
+  DEFINITIONS AGARRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(agarre_bench_perception_task agarre_vision)

@@ -22,5 +22,8 @@ agarre_add_algorithm_library(agarre_sim_physics ALIAS sim_physics
   PRIVATE PkgConfig::BULLET64 PkgConfig::URDFDOM PkgConfig::OROCOS_KDL)
 # ConvexPiece (sim/geometry/include/agarre/sim/polygon.hpp) is header-only.
 target_include_directories(agarre_sim_physics PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../geometry/include>)
-target_compile_definitions(agarre_sim_physics PUBLIC
-  AGARRE_SIM_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../robots")
+# The arm's URDF folder (sim/robots) is not a definition of this library: the tests and the
+# benchmark that read the URDF from the source tree give AGARRE_SIM_ROBOTS_DIR to the one file
+# that uses it (tests/sim_physics, tests/sim_library_grasp, bench/sim; an absolute path on every
+# consumer's TUs would make them all miss the compiler cache in another clone,
+# cmake/AgarrePathDefinitions.cmake).

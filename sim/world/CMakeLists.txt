@@ -7,6 +7,9 @@ agarre_add_algorithm_library(agarre_sim_world ALIAS sim_world
   PUBLIC agarre::sim_scene agarre::sim_physics agarre::sim_render agarre::sim_geometry agarre::vision_camera
          opencv_core
   PRIVATE agarre::control_calibration opencv_imgproc)
-target_compile_definitions(agarre_sim_world PRIVATE
+# Where the simulation's data (objects, robots, scenes) is: the source tree's sim/ when it has
+# the objects, else the installed data folder. Absolute paths: only in the file that uses them
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_sim_world SOURCES src/sim_world.cpp DEFINITIONS
   AGARRE_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}/sim"
   AGARRE_SIM_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/agarre/sim")

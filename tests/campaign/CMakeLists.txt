@@ -6,9 +6,9 @@ if(TARGET agarre_mission AND TARGET agarre::sim_world AND NOT TARGET agarre::cam
   add_subdirectory(${PROJECT_SOURCE_DIR}/bench/campaign ${PROJECT_BINARY_DIR}/bench/campaign)
 endif()
 if(TARGET agarre::campaign_core AND TARGET agarre::grasp_baselines)
-  add_executable(agarre_campaign_tests main.cpp plan_test.cpp results_test.cpp runner_test.cpp baseline_grasps_test.cpp
+  add_executable(agarre_campaign_tests plan_test.cpp results_test.cpp runner_test.cpp baseline_grasps_test.cpp
                                        figure_test.cpp)
-  target_link_libraries(agarre_campaign_tests PRIVATE agarre::campaign_core agarre::campaign_figure agarre::grasp_baselines
+  target_link_libraries(agarre_campaign_tests PRIVATE agarre_catch_main agarre::campaign_core agarre::campaign_figure agarre::grasp_baselines
                                                       Catch2::Catch2)
   agarre_set_warnings(agarre_campaign_tests)
   catch_discover_tests(agarre_campaign_tests TEST_PREFIX "campaign: ")

@@ -7,8 +7,10 @@ add_library(agarre_control_test_support STATIC
 )
 target_include_directories(agarre_control_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(agarre_control_test_support PUBLIC agarre::control_servo agarre::vision_camera)
-target_compile_definitions(agarre_control_test_support PRIVATE
-  AGARRE_SIM_STEREO_HEAD_CALIBRATION="${AGARRE_SIM_STEREO_HEAD_CALIBRATION}")
+# The simulated stereo head's calibration file (an absolute path): only on the file that reads it
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_control_test_support SOURCES control_scene.cpp
+  DEFINITIONS AGARRE_SIM_STEREO_HEAD_CALIBRATION="${AGARRE_SIM_STEREO_HEAD_CALIBRATION}")
 agarre_set_warnings(agarre_control_test_support)
 
 # ViSP 3.5 (Debian's libvisp-dev) as the control law's peer, when installed. Its headers are not

@@ -22,10 +22,16 @@ target_include_directories(agarre_control_component_tests PRIVATE ${PROJECT_SOUR
 target_link_libraries(agarre_control_component_tests PRIVATE
   agarre_test_support agarre_control_test_support agarre::control_ports agarre::control_target agarre::control_servo
   agarre::grasp_ports agarre::vision_ports agarre::vision_camera opencv_imgproc opencv_imgcodecs)
-target_compile_definitions(agarre_control_component_tests PRIVATE
-  AGARRE_LANDMARK_TOOL="$<TARGET_FILE:agarre-landmark>"
-  AGARRE_SIM_LANDMARK="${AGARRE_SIM_LANDMARK}"
-  AGARRE_SIM_STEREO_HEAD_CALIBRATION="${AGARRE_SIM_STEREO_HEAD_CALIBRATION}")
+# The agarre-landmark command of this build, the simulated head's landmark file and its
+# calibration file (absolute paths): each only on the files that use it
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_control_component_tests SOURCES landmark_tool_test.cpp
+  DEFINITIONS AGARRE_LANDMARK_TOOL="$<TARGET_FILE:agarre-landmark>")
+agarre_path_definitions(agarre_control_component_tests SOURCES target_generator_test.cpp
+  DEFINITIONS AGARRE_SIM_LANDMARK="${AGARRE_SIM_LANDMARK}")
+agarre_path_definitions(agarre_control_component_tests
+  SOURCES landmark_tool_test.cpp target_generator_test.cpp visual_servo_test.cpp
+  DEFINITIONS AGARRE_SIM_STEREO_HEAD_CALIBRATION="${AGARRE_SIM_STEREO_HEAD_CALIBRATION}")
 agarre_set_warnings(agarre_control_component_tests)
 add_dependencies(agarre_control_component_tests agarre agarre_control agarre-landmark)
 catch_discover_tests(agarre_control_component_tests TEST_PREFIX "control components: ")

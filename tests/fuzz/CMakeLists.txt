@@ -15,7 +15,9 @@ add_executable(agarre_task_loader_fuzz task_loader_fuzz.cpp)
 target_compile_options(agarre_task_loader_fuzz PRIVATE -fsanitize=fuzzer ${agarre_fuzz_sanitizers})
 target_link_options(agarre_task_loader_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(agarre_task_loader_fuzz PRIVATE agarre::framework)
-target_compile_definitions(agarre_task_loader_fuzz PRIVATE
+# The build's plugin folder and the XML corpus (absolute paths): only on the file that uses them
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_task_loader_fuzz SOURCES task_loader_fuzz.cpp DEFINITIONS
   AGARRE_FUZZ_PLUGIN_DIR="${AGARRE_BUILD_PLUGIN_DIR}"
   AGARRE_FUZZ_TASK_DIR="${PROJECT_SOURCE_DIR}/tests/xml/cases")
 agarre_set_warnings(agarre_task_loader_fuzz)

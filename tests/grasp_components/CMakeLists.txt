@@ -6,8 +6,6 @@ add_executable(agarre_grasp_component_tests ${grasp_component_tests})
 target_link_libraries(agarre_grasp_component_tests PRIVATE
   agarre_test_support agarre::grasp_ports agarre::grasp_search agarre::grasp_drawing
   agarre::vision_ports agarre::vision_perception opencv_imgcodecs opencv_imgproc)
-target_compile_definitions(agarre_grasp_component_tests PRIVATE
-  AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
 agarre_set_warnings(agarre_grasp_component_tests)
 add_dependencies(agarre_grasp_component_tests agarre agarre_vision agarre_grasp)
 catch_discover_tests(agarre_grasp_component_tests TEST_PREFIX "grasp components: ")

@@ -3,7 +3,6 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_executable(agarre_grasp_search_tests
-  main.cpp
   shapes.cpp
   curvature_test.cpp
   regions_test.cpp
@@ -14,8 +13,11 @@ add_executable(agarre_grasp_search_tests
   degenerate_test.cpp
   brute_force_test.cpp
 )
-target_link_libraries(agarre_grasp_search_tests PRIVATE
+target_link_libraries(agarre_grasp_search_tests PRIVATE agarre_catch_main
   agarre::grasp_search opencv_imgcodecs opencv_imgproc Catch2::Catch2)
-target_compile_definitions(agarre_grasp_search_tests PRIVATE AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
+# The MPEG-7 silhouettes (AGARRE_MPEG7_DIR, an absolute path): only on the file that reads them
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_grasp_search_tests SOURCES brute_force_test.cpp
+  DEFINITIONS AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
 agarre_set_warnings(agarre_grasp_search_tests)
 catch_discover_tests(agarre_grasp_search_tests TEST_PREFIX "grasp search: ")

@@ -22,9 +22,11 @@ add_executable(agarre_hot_swap_tests
   task_file_test.cpp
   control_test.cpp)
 target_link_libraries(agarre_hot_swap_tests PRIVATE agarre_test_support spdlog::spdlog nlohmann_json::nlohmann_json)
-target_compile_definitions(agarre_hot_swap_tests PRIVATE
-  AGARRE_SWAP_FIXTURE_DIR="${AGARRE_SWAP_FIXTURE_DIR}"
-  AGARRE_CLI="$<TARGET_FILE:agarre>")
+# The swap fixture's folder and the agarre command of this build (absolute paths): only on the
+# files that use them (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_hot_swap_tests SOURCES hot_swap_support.cpp
+  DEFINITIONS AGARRE_SWAP_FIXTURE_DIR="${AGARRE_SWAP_FIXTURE_DIR}")
+agarre_path_definitions(agarre_hot_swap_tests SOURCES control_test.cpp DEFINITIONS AGARRE_CLI="$<TARGET_FILE:agarre>")
 agarre_set_warnings(agarre_hot_swap_tests)
 add_dependencies(agarre_hot_swap_tests agarre agarre_demo ${swap_fixture_targets})
 catch_discover_tests(agarre_hot_swap_tests TEST_PREFIX "hot swap: ")
@@ -33,7 +35,10 @@ catch_discover_tests(agarre_hot_swap_tests TEST_PREFIX "hot swap: ")
 if(AGARRE_WITH_TRACKING AND TARGET agarre_tracking)
   add_executable(agarre_hot_swap_tracking_tests hot_swap_support.cpp grasp_tracking_swap_test.cpp)
   target_link_libraries(agarre_hot_swap_tracking_tests PRIVATE agarre_test_support)
-  target_compile_definitions(agarre_hot_swap_tracking_tests PRIVATE AGARRE_SWAP_FIXTURE_DIR="${AGARRE_SWAP_FIXTURE_DIR}")
+  # hot_swap_support.cpp already has it (source-file properties are the directory's): a no-op
+  # that keeps this target's needs written down.
+  agarre_path_definitions(agarre_hot_swap_tracking_tests SOURCES hot_swap_support.cpp
+    DEFINITIONS AGARRE_SWAP_FIXTURE_DIR="${AGARRE_SWAP_FIXTURE_DIR}")
   agarre_set_warnings(agarre_hot_swap_tracking_tests)
   add_dependencies(agarre_hot_swap_tracking_tests agarre_vision agarre_grasp agarre_tracking)
   catch_discover_tests(agarre_hot_swap_tracking_tests TEST_PREFIX "hot swap: ")

@@ -13,8 +13,10 @@ catch_discover_tests(agarre_mission_tests TEST_PREFIX "mission: ")
 # Whole missions through the agarre command (about 15 to 30 s each: rendering and the approach).
 add_executable(agarre_mission_run_tests mission_run_test.cpp)
 target_link_libraries(agarre_mission_run_tests PRIVATE agarre_test_support nlohmann_json::nlohmann_json Catch2::Catch2)
-target_compile_definitions(agarre_mission_run_tests PRIVATE
-  AGARRE_CLI_PATH="$<TARGET_FILE:agarre>" AGARRE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The agarre command of this build (an absolute path): only on the file that runs it
+# (cmake/AgarrePathDefinitions.cmake); the source tree comes from agarre::test::source_dir().
+agarre_path_definitions(agarre_mission_run_tests SOURCES mission_run_test.cpp
+  DEFINITIONS AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
 agarre_set_warnings(agarre_mission_run_tests)
 add_dependencies(agarre_mission_run_tests agarre agarre_mission agarre_sim agarre_sequencing agarre_control agarre_tracking)
 catch_discover_tests(agarre_mission_run_tests TEST_PREFIX "mission run: " PROPERTIES LABELS "mission_integration" TIMEOUT 300 ${AGARRE_GL_TEST_PROPERTIES})

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "test_support.hpp"
+
 namespace {
 
 struct MissionRun {
@@ -40,7 +42,7 @@ MissionRun run_mission(const std::string& task) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   // The task's relative paths (scene, landmark) are the repository's.
-  const std::string cmd = std::string("cd ") + AGARRE_SOURCE_DIR + " && " + AGARRE_CLI_PATH + " run tasks/" + task +
+  const std::string cmd = "cd " + agarre::test::source_dir() + " && " + AGARRE_CLI_PATH + " run tasks/" + task +
                           ".xml --quiet --report " + (dir / "report.json").string() + " --set series.file=" +
                           (dir / "series.csv").string() + " --set video.video=" + (dir / "mission.avi").string() +
                           " --set video.every=1000000 --set mission/lift.hold_s=0.5 2>&1";

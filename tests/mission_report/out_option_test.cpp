@@ -6,13 +6,15 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "test_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
 int run(const std::string& args, std::string& output) {
-  const std::string line = std::string(AGARRE_CLI_PATH) + " --plugin-path " + AGARRE_TEST_PLUGIN_DIR + " run " + AGARRE_SOURCE_DIR +
-                           "/tests/mission_report/data/out_task.xml " + args + " 2>&1";
+  const std::string line = std::string(AGARRE_CLI_PATH) + " --plugin-path " + agarre::test::plugin_dir() + " run " +
+                           agarre::test::source_dir() + "/tests/mission_report/data/out_task.xml " + args + " 2>&1";
   FILE* pipe = ::popen(line.c_str(), "r");
   if (!pipe) return -1;
   std::array<char, 512> buffer{};
@@ -24,7 +26,7 @@ int run(const std::string& args, std::string& output) {
 }  // namespace
 
 TEST_CASE("run with --out puts the out-variable files and the report in the folder") {
-  const fs::path dir = fs::path(AGARRE_TEST_BINARY_DIR) / "mission_report_runs" / "out_option";
+  const fs::path dir = fs::path(agarre::test::test_binary_dir()) / "mission_report_runs" / "out_option";
   fs::remove_all(dir);
   std::string output;
   REQUIRE(run("--out " + dir.string(), output) == 0);
@@ -34,7 +36,7 @@ TEST_CASE("run with --out puts the out-variable files and the report in the fold
 }
 
 TEST_CASE("an explicit --set wins over the out variable") {
-  const fs::path dir = fs::path(AGARRE_TEST_BINARY_DIR) / "mission_report_runs" / "out_option_set";
+  const fs::path dir = fs::path(agarre::test::test_binary_dir()) / "mission_report_runs" / "out_option_set";
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::string output;

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "test_support.hpp"
+
 namespace agarre::mission::test {
 
 std::string synthetic_series(int rows) {
@@ -75,7 +77,7 @@ std::string write_text(const std::string& file, const std::string& text) {
 }
 
 std::string synthetic_run_folder(const std::string& name, bool with_report) {
-  const auto dir = std::filesystem::path(AGARRE_TEST_BINARY_DIR) / "mission_report_runs" / name;
+  const auto dir = std::filesystem::path(agarre::test::test_binary_dir()) / "mission_report_runs" / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   write_text((dir / "series.csv").string(), synthetic_series());

@@ -12,9 +12,12 @@ add_executable(agarre_sequencer_tests
   sequencer_support.cpp)
 target_link_libraries(agarre_sequencer_tests PRIVATE agarre_test_support agarre::sequencing_mission
   agarre::sequencing_arbitration nlohmann_json::nlohmann_json)
-target_compile_definitions(agarre_sequencer_tests PRIVATE
-  SEQTEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"
-  AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
+# The fixture plugin's folder and the agarre command of this build (absolute paths): only on the
+# files that use them (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_sequencer_tests SOURCES sequencer_support.cpp sequencer_run_test.cpp
+  DEFINITIONS SEQTEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+agarre_path_definitions(agarre_sequencer_tests SOURCES sequencer_run_test.cpp
+  DEFINITIONS AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
 agarre_set_warnings(agarre_sequencer_tests)
 add_dependencies(agarre_sequencer_tests agarre agarre_sequencing fixture_seqtest)
 catch_discover_tests(agarre_sequencer_tests TEST_PREFIX "sequencer: ")

@@ -12,10 +12,13 @@ add_executable(agarre_sim_component_tests
   recordings.cpp
 )
 target_link_libraries(agarre_sim_component_tests PRIVATE agarre_test_support opencv_core Eigen3::Eigen)
-target_compile_definitions(agarre_sim_component_tests PRIVATE AGARRE_SIM_DIR_FOR_TESTS="${AGARRE_SIM_DIR}")
+# The simulation's source folder (scenes, objects; an absolute path): only on the files that use
+# it (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_sim_component_tests SOURCES refusals_test.cpp sim_task_test.cpp
+  DEFINITIONS AGARRE_SIM_DIR_FOR_TESTS="${AGARRE_SIM_DIR}")
 agarre_set_warnings(agarre_sim_component_tests)
 add_dependencies(agarre_sim_component_tests agarre_sim agarre_core)
-catch_discover_tests(agarre_sim_component_tests TEST_PREFIX "sim components: " PROPERTIES ${AGARRE_GL_TEST_PROPERTIES})
+catch_discover_tests(agarre_sim_component_tests TEST_PREFIX "sim components: " PROPERTIES LABELS render ${AGARRE_GL_TEST_PROPERTIES})
 
 # The contract kit runs each component type alone in a one-component task. The components other
 # than sim.world find their world at start(), and two sim.world instances cannot share the

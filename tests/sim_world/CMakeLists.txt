@@ -15,4 +15,4 @@ add_executable(agarre_sim_world_tests
 )
 target_link_libraries(agarre_sim_world_tests PRIVATE agarre::sim_world agarre_test_support opencv_imgproc)
 agarre_set_warnings(agarre_sim_world_tests)
-catch_discover_tests(agarre_sim_world_tests TEST_PREFIX "sim world: " PROPERTIES ${AGARRE_GL_TEST_PROPERTIES})
+catch_discover_tests(agarre_sim_world_tests TEST_PREFIX "sim world: " PROPERTIES LABELS render ${AGARRE_GL_TEST_PROPERTIES})

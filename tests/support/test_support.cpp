@@ -20,9 +20,10 @@ namespace fs = std::filesystem;
 
 std::string plugin_dir() { return AGARRE_TEST_PLUGIN_DIR; }
 std::string source_dir() { return AGARRE_SOURCE_DIR; }
+std::string test_binary_dir() { return AGARRE_TEST_BINARY_DIR; }
 
 std::string scratch_dir(const std::string& name) {
-  const fs::path p = fs::path(AGARRE_TEST_BINARY_DIR) / "scratch" / name;
+  const fs::path p = fs::path(test_binary_dir()) / "scratch" / name;
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();

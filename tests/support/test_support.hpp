@@ -15,10 +15,14 @@
 
 namespace agarre::test {
 
+// Paths of this clone and build. Only test_support.cpp has them as compile definitions; other
+// test sources call these (tests/CMakeLists.txt, cmake/AgarrePathDefinitions.cmake).
 // Folder holding the in-tree plugin libraries of this build.
 std::string plugin_dir();
 // The source tree root (for behaviors/ and tasks/).
 std::string source_dir();
+// The tests' folder of the build tree (<build>/tests), for files a test writes and keeps.
+std::string test_binary_dir();
 // A fresh folder for files a test writes, removed and re-created on each call.
 std::string scratch_dir(const std::string& name);
 

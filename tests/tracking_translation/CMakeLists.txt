@@ -5,15 +5,17 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
 add_executable(agarre_tracking_translation_tests
-  main.cpp
   scenes.cpp
   translation_test.cpp
   stereo_test.cpp
   tracker_test.cpp
   filter_test.cpp
 )
-target_link_libraries(agarre_tracking_translation_tests PRIVATE
+target_link_libraries(agarre_tracking_translation_tests PRIVATE agarre_catch_main
   agarre::tracking_translation agarre::tracking_bspline agarre::vision_synthetic opencv_imgcodecs opencv_imgproc Catch2::Catch2)
-target_compile_definitions(agarre_tracking_translation_tests PRIVATE AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
+# The MPEG-7 silhouettes (AGARRE_MPEG7_DIR, an absolute path): only on the files that read them
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_tracking_translation_tests SOURCES scenes.cpp translation_test.cpp
+  DEFINITIONS AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
 agarre_set_warnings(agarre_tracking_translation_tests)
 catch_discover_tests(agarre_tracking_translation_tests TEST_PREFIX "tracking translation: ")

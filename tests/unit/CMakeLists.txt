@@ -8,7 +8,9 @@ add_executable(agarre_unit_tests
   cli_test.cpp
 )
 target_link_libraries(agarre_unit_tests PRIVATE agarre_test_support nlohmann_json::nlohmann_json)
-target_compile_definitions(agarre_unit_tests PRIVATE AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
+# The agarre command of this build (an absolute path): only on the file that runs it
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_unit_tests SOURCES cli_test.cpp DEFINITIONS AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
 agarre_set_warnings(agarre_unit_tests)
 add_dependencies(agarre_unit_tests agarre agarre_demo agarre_core)
 catch_discover_tests(agarre_unit_tests TEST_PREFIX "unit: ")

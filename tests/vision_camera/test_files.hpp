@@ -1,4 +1,6 @@
-// Paths of the sample calibration files and a scratch folder for files the tests write.
+// Paths of the sample calibration files and a scratch folder for files the tests write. The
+// paths are compiled into test_files.cpp alone (tests/vision_camera/CMakeLists.txt,
+// cmake/AgarrePathDefinitions.cmake).
 #pragma once
 
 #include <filesystem>
@@ -7,17 +9,13 @@
 
 namespace agarre::vision::test {
 
-inline std::string data_file(const std::string& name) { return std::string(VISION_CAMERA_TEST_DATA_DIR) + "/" + name; }
+// The sample file `name` of tests/vision_camera/data.
+std::string data_file(const std::string& name);
 
-inline std::string sim_calibration_file() { return VISION_CAMERA_SIM_CALIBRATION; }
+// The simulated stereo head's calibration (plugins/vision/camera/data/sim_stereo_head.xml).
+std::string sim_calibration_file();
 
 // Writes `text` to a file of that name in the scratch folder; returns its path.
-inline std::string scratch_file(const std::string& name, const std::string& text) {
-  const std::filesystem::path dir = VISION_CAMERA_SCRATCH_DIR;
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path p = dir / name;
-  std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
-  return p.string();
-}
+std::string scratch_file(const std::string& name, const std::string& text);
 
 }  // namespace agarre::vision::test

@@ -3,7 +3,6 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 add_executable(agarre_vision_perception_tests
-  main.cpp
   ground_truth.cpp
   binarization_test.cpp
   histogram_analysis_test.cpp
@@ -14,8 +13,11 @@ add_executable(agarre_vision_perception_tests
   bad_input_test.cpp
   mpeg7_test.cpp
 )
-target_link_libraries(agarre_vision_perception_tests PRIVATE
+target_link_libraries(agarre_vision_perception_tests PRIVATE agarre_catch_main
   agarre::vision_perception opencv_imgcodecs Catch2::Catch2)
-target_compile_definitions(agarre_vision_perception_tests PRIVATE AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
+# The MPEG-7 silhouettes (AGARRE_MPEG7_DIR, an absolute path): only on the file that reads them
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_vision_perception_tests SOURCES mpeg7_test.cpp
+  DEFINITIONS AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
 agarre_set_warnings(agarre_vision_perception_tests)
 catch_discover_tests(agarre_vision_perception_tests TEST_PREFIX "vision perception: ")

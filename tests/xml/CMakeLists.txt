@@ -5,7 +5,10 @@ add_executable(agarre_xml_tests
   loader_entry_test.cpp
 )
 target_link_libraries(agarre_xml_tests PRIVATE agarre_test_support)
-target_compile_definitions(agarre_xml_tests PRIVATE AGARRE_XML_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cases")
+# The corpus folder (an absolute path): only on the file that reads it
+# (cmake/AgarrePathDefinitions.cmake).
+agarre_path_definitions(agarre_xml_tests SOURCES malformed_corpus_test.cpp
+  DEFINITIONS AGARRE_XML_CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cases")
 agarre_set_warnings(agarre_xml_tests)
 add_dependencies(agarre_xml_tests agarre_demo agarre_core)
 

@@ -9,6 +9,9 @@ if(NOT sim_calibration_file OR NOT EXISTS ${sim_calibration_file})
 endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sim_calibration_file})
 file(READ ${sim_calibration_file} AGARRE_SIM_CALIBRATION_XML)
+# The header names its source file relative to the source tree: the same header text in every
+# clone, which the compiler cache's direct mode needs for a hit (cmake/AgarrePathDefinitions.cmake).
+file(RELATIVE_PATH sim_calibration_file_in_tree ${PROJECT_SOURCE_DIR} ${sim_calibration_file})
 set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
 configure_file(simulated_calibration_xml.hpp.in ${generated}/agarre/control/simulated_calibration_xml.hpp @ONLY)
 

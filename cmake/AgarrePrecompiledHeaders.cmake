@@ -1,0 +1,116 @@
+# Precompiled headers shared by every target of the build (docs/building.md).
+#
+# Most translation units parse the same heavy third-party headers: the standard library,
+# OpenCV (core, imgproc), Eigen and, in the tests, Catch2; parsing them was most of a TU's
+# compile time. Two precompiled headers hold them, each compiled once per build tree:
+#   agarre_pch        the standard library, OpenCV and Eigen: libraries, plugins, tools,
+#                     benchmarks
+#   agarre_pch_tests  the same and Catch2: the executables under tests/
+# agarre_use_precompiled_headers() (called once, after every target exists) makes every C++20
+# target reuse one of them.
+#
+# Why these headers and no others: g++ refuses a precompiled header when a macro it tests is
+# defined differently where it is used. These headers test none of the macros that targets
+# define (spdlog's SPDLOG_*/FMT_*, Boost's BOOST_*, Bullet's BT_USE_DOUBLE_PRECISION are left
+# out on purpose). -Winvalid-pch, an error under AGARRE_WERROR, makes a refused header fail
+# the build instead of silently compiling slowly. The headers are named with <...>, so the
+# generated cmake_pch.hxx holds no path of the source tree and compiles to the same cache
+# entry from any clone (AgarreBuildTools.cmake).
+#
+# Left out: targets compiled as C++17 (the Boost.MSM machines, PLATFORM_NOTES), and sources
+# that define CATCH_CONFIG_MAIN or CATCH_CONFIG_RUNNER (Catch2 must see the macro before its
+# header, which the precompiled header would include first).
+
+include_guard(GLOBAL)
+
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(agarre_pch_default ON)
+else()
+  set(agarre_pch_default OFF)
+endif()
+option(AGARRE_PCH "Share precompiled headers of the standard library, OpenCV, Eigen and Catch2" ${agarre_pch_default})
+
+set(AGARRE_PCH_HEADERS
+  <algorithm> <array> <atomic> <chrono> <cmath> <cstddef> <cstdint> <cstdio> <cstdlib> <cstring>
+  <deque> <exception> <filesystem> <fstream> <functional> <iomanip> <iostream> <limits> <map>
+  <memory> <mutex> <numeric> <optional> <ostream> <random> <set> <sstream> <stdexcept> <string>
+  <string_view> <thread> <tuple> <type_traits> <unordered_map> <unordered_set> <utility>
+  <variant> <vector>
+  <opencv2/core.hpp> <opencv2/imgproc.hpp>
+  <Eigen/Core> <Eigen/Dense> <Eigen/Geometry>)
+
+# The two host targets: a static library each, of one empty source, whose only product the
+# build needs is the precompiled header itself.
+function(agarre_add_pch_hosts)
+  if(NOT AGARRE_PCH)
+    return()
+  endif()
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+  set(source ${PROJECT_SOURCE_DIR}/cmake/pch_host.cpp)
+  add_library(agarre_pch STATIC ${source})
+  target_link_libraries(agarre_pch PRIVATE opencv_core opencv_imgproc Eigen3::Eigen)
+  target_precompile_headers(agarre_pch PRIVATE ${AGARRE_PCH_HEADERS})
+  if(AGARRE_BUILD_TESTS)
+    add_library(agarre_pch_tests STATIC ${source})
+    target_link_libraries(agarre_pch_tests PRIVATE opencv_core opencv_imgproc Eigen3::Eigen Catch2::Catch2)
+    target_precompile_headers(agarre_pch_tests PRIVATE ${AGARRE_PCH_HEADERS} <catch2/catch.hpp>)
+  endif()
+endfunction()
+
+# agarre_collect_targets(<out-var> <dir>): every target defined in <dir> and below.
+function(agarre_collect_targets out dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub IN LISTS subdirs)
+    agarre_collect_targets(sub_targets ${sub})
+    list(APPEND targets ${sub_targets})
+  endforeach()
+  set(${out} ${targets} PARENT_SCOPE)
+endfunction()
+
+function(agarre_use_precompiled_headers)
+  if(NOT AGARRE_PCH)
+    return()
+  endif()
+  agarre_collect_targets(targets ${PROJECT_SOURCE_DIR})
+  agarre_add_pch_hosts()
+  foreach(target IN LISTS targets)
+    if(target MATCHES "^agarre_pch")
+      continue()
+    endif()
+    get_target_property(type ${target} TYPE)
+    if(NOT type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY)$")
+      continue()
+    endif()
+    get_target_property(standard ${target} CXX_STANDARD)
+    if(standard AND NOT standard EQUAL 20)
+      continue()
+    endif()
+    get_target_property(sources ${target} SOURCES)
+    set(cxx_sources ${sources})
+    list(FILTER cxx_sources INCLUDE REGEX "\\.(cpp|cc|cxx)$")
+    if(NOT cxx_sources)
+      continue()
+    endif()
+    get_target_property(target_dir ${target} SOURCE_DIR)
+    set(host agarre_pch)
+    if(target_dir MATCHES "^${PROJECT_SOURCE_DIR}/tests(/|$)" AND TARGET agarre_pch_tests)
+      set(host agarre_pch_tests)
+    endif()
+    target_precompile_headers(${target} REUSE_FROM ${host})
+    target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Winvalid-pch>)
+    # Catch2's main must define its configuration macro before the header is included.
+    foreach(source IN LISTS cxx_sources)
+      if(NOT IS_ABSOLUTE ${source})
+        set(source ${target_dir}/${source})
+      endif()
+      if(EXISTS ${source})
+        file(STRINGS ${source} catch_config REGEX "^#define CATCH_CONFIG_(MAIN|RUNNER)")
+        if(catch_config)
+          set_source_files_properties(${source} TARGET_DIRECTORY ${target} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+        endif()
+      endif()
+    endforeach()
+  endforeach()
+endfunction()

@@ -1,3 +1,0 @@
-// Catch2's main for the perception tests (no framework dependency, unlike tests/support).
-#define CATCH_CONFIG_MAIN
-#include <catch2/catch.hpp>
