@@ -17,7 +17,7 @@
 # generated cmake_pch.hxx holds no path of the source tree and compiles to the same cache
 # entry from any clone (AgarreBuildTools.cmake).
 #
-# Left out: targets compiled as C++17 (the Boost.MSM machines, PLATFORM_NOTES), and sources
+# Left out: targets without agarre's warning flags (agarre_set_warnings), targets compiled as C++17 (the Boost.MSM machines, PLATFORM_NOTES), and sources
 # that define CATCH_CONFIG_MAIN or CATCH_CONFIG_RUNNER (Catch2 must see the macro before its
 # header, which the precompiled header would include first).
 
@@ -51,10 +51,14 @@ function(agarre_add_pch_hosts)
   add_library(agarre_pch STATIC ${source})
   target_link_libraries(agarre_pch PRIVATE opencv_core opencv_imgproc Eigen3::Eigen)
   target_precompile_headers(agarre_pch PRIVATE ${AGARRE_PCH_HEADERS})
+  # The consumers' warning flags: -Wpedantic changes the predefined macros (g++ defines
+  # __cpp_runtime_arrays without it), which g++ checks when it loads the header.
+  agarre_set_warnings(agarre_pch)
   if(AGARRE_BUILD_TESTS)
     add_library(agarre_pch_tests STATIC ${source})
     target_link_libraries(agarre_pch_tests PRIVATE opencv_core opencv_imgproc Eigen3::Eigen Catch2::Catch2)
     target_precompile_headers(agarre_pch_tests PRIVATE ${AGARRE_PCH_HEADERS} <catch2/catch.hpp>)
+    agarre_set_warnings(agarre_pch_tests)
   endif()
 endfunction()
 
@@ -85,6 +89,11 @@ function(agarre_use_precompiled_headers)
     endif()
     get_target_property(standard ${target} CXX_STANDARD)
     if(standard AND NOT standard EQUAL 20)
+      continue()
+    endif()
+    # Only targets with agarre's warning flags (agarre_set_warnings), which the hosts have.
+    get_target_property(options ${target} COMPILE_OPTIONS)
+    if(NOT options MATCHES "-Wpedantic")
       continue()
     endif()
     get_target_property(sources ${target} SOURCES)
