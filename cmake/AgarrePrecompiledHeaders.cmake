@@ -2,10 +2,10 @@
 #
 # Most translation units parse the same heavy third-party headers: the standard library,
 # OpenCV (core, imgproc), Eigen and, in the tests, Catch2; parsing them was most of a TU's
-# compile time. Two precompiled headers hold them, each compiled once per build tree:
-#   agarre_pch        the standard library, OpenCV and Eigen: libraries, plugins, tools,
-#                     benchmarks
-#   agarre_pch_tests  the same and Catch2: the executables under tests/
+# compile time. Shared precompiled headers hold them, each compiled once per build tree:
+#   agarre_pch_*        the standard library, OpenCV and Eigen: libraries, plugins, tools,
+#                       benchmarks
+#   agarre_pch_tests_*  the same and Catch2: the targets under tests/
 # agarre_use_precompiled_headers() (called once, after every target exists) makes every C++20
 # target reuse one of them.
 #
@@ -39,27 +39,35 @@ set(AGARRE_PCH_HEADERS
   <opencv2/core.hpp> <opencv2/imgproc.hpp>
   <Eigen/Core> <Eigen/Dense> <Eigen/Geometry>)
 
-# The two host targets: a static library each, of one empty source, whose only product the
-# build needs is the precompiled header itself.
-function(agarre_add_pch_hosts)
-  if(NOT AGARRE_PCH)
-    return()
+# The host targets: a static library each, of one empty source, whose only product the build
+# needs is the precompiled header itself. g++ refuses a header compiled with -fPIC in an
+# executable's TU (-fPIE) and the other way round, so there is a host for each:
+#   agarre_pch_pic, agarre_pch_pie              libraries and plugins; executables
+#   agarre_pch_tests_pic, agarre_pch_tests_pie  the same under tests/, with Catch2
+function(agarre_add_pch_host name headers)
+  add_library(${name} STATIC ${PROJECT_SOURCE_DIR}/cmake/pch_host.cpp)
+  target_link_libraries(${name} PRIVATE opencv_core opencv_imgproc Eigen3::Eigen ${ARGN})
+  target_precompile_headers(${name} PRIVATE ${headers})
+  if(name MATCHES "_pie$")
+    set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+    target_compile_options(${name} PRIVATE -fPIE)
+  else()
+    set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   endif()
-  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
-  set(source ${PROJECT_SOURCE_DIR}/cmake/pch_host.cpp)
-  add_library(agarre_pch STATIC ${source})
-  target_link_libraries(agarre_pch PRIVATE opencv_core opencv_imgproc Eigen3::Eigen)
-  target_precompile_headers(agarre_pch PRIVATE ${AGARRE_PCH_HEADERS})
   # The consumers' warning flags: -Wpedantic changes the predefined macros (g++ defines
   # __cpp_runtime_arrays without it), which g++ checks when it loads the header.
-  agarre_set_warnings(agarre_pch)
-  if(AGARRE_BUILD_TESTS)
-    add_library(agarre_pch_tests STATIC ${source})
-    target_link_libraries(agarre_pch_tests PRIVATE opencv_core opencv_imgproc Eigen3::Eigen Catch2::Catch2)
-    target_precompile_headers(agarre_pch_tests PRIVATE ${AGARRE_PCH_HEADERS} <catch2/catch.hpp>)
-    agarre_set_warnings(agarre_pch_tests)
-  endif()
+  agarre_set_warnings(${name})
+endfunction()
+
+function(agarre_add_pch_hosts)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+  find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+  foreach(code pic pie)
+    agarre_add_pch_host(agarre_pch_${code} "${AGARRE_PCH_HEADERS}")
+    if(AGARRE_BUILD_TESTS)
+      agarre_add_pch_host(agarre_pch_tests_${code} "${AGARRE_PCH_HEADERS};<catch2/catch.hpp>" Catch2::Catch2)
+    endif()
+  endforeach()
 endfunction()
 
 # agarre_collect_targets(<out-var> <dir>): every target defined in <dir> and below.
@@ -104,8 +112,13 @@ function(agarre_use_precompiled_headers)
     endif()
     get_target_property(target_dir ${target} SOURCE_DIR)
     set(host agarre_pch)
-    if(target_dir MATCHES "^${PROJECT_SOURCE_DIR}/tests(/|$)" AND TARGET agarre_pch_tests)
+    if(target_dir MATCHES "^${PROJECT_SOURCE_DIR}/tests(/|$)" AND AGARRE_BUILD_TESTS)
       set(host agarre_pch_tests)
+    endif()
+    if(type STREQUAL "EXECUTABLE")
+      string(APPEND host _pie)
+    else()
+      string(APPEND host _pic)
     endif()
     target_precompile_headers(${target} REUSE_FROM ${host})
     target_compile_options(${target} PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-Winvalid-pch>)
