@@ -17,7 +17,8 @@
 # generated cmake_pch.hxx holds no path of the source tree and compiles to the same cache
 # entry from any clone (AgarreBuildTools.cmake).
 #
-# Left out: targets without agarre's warning flags (agarre_set_warnings), targets compiled as C++17 (the Boost.MSM machines, PLATFORM_NOTES), and sources
+# Left out: targets without agarre's warning flags (agarre_set_warnings), targets in a folder
+# that changes CMAKE_CXX_FLAGS, targets compiled as C++17 (the Boost.MSM machines, PLATFORM_NOTES), and sources
 # that define CATCH_CONFIG_MAIN or CATCH_CONFIG_RUNNER (Catch2 must see the macro before its
 # header, which the precompiled header would include first).
 
@@ -104,13 +105,19 @@ function(agarre_use_precompiled_headers)
     if(NOT options MATCHES "-Wpedantic")
       continue()
     endif()
+    get_target_property(target_dir ${target} SOURCE_DIR)
+    # A folder that changes the compiler flags (ViSP's package adds -fopenmp to its folder's
+    # CMAKE_CXX_FLAGS) cannot load a header compiled with the top-level ones.
+    get_directory_property(dir_flags DIRECTORY ${target_dir} DEFINITION CMAKE_CXX_FLAGS)
+    if(NOT dir_flags STREQUAL CMAKE_CXX_FLAGS)
+      continue()
+    endif()
     get_target_property(sources ${target} SOURCES)
     set(cxx_sources ${sources})
     list(FILTER cxx_sources INCLUDE REGEX "\\.(cpp|cc|cxx)$")
     if(NOT cxx_sources)
       continue()
     endif()
-    get_target_property(target_dir ${target} SOURCE_DIR)
     set(host agarre_pch)
     if(target_dir MATCHES "^${PROJECT_SOURCE_DIR}/tests(/|$)" AND AGARRE_BUILD_TESTS)
       set(host agarre_pch_tests)

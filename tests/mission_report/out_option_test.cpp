@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 
 #include "test_support.hpp"
 
@@ -13,8 +14,10 @@ namespace fs = std::filesystem;
 namespace {
 
 int run(const std::string& args, std::string& output) {
-  const std::string line = std::string(AGARRE_CLI_PATH) + " --plugin-path " + agarre::test::plugin_dir() + " run " +
-                           agarre::test::source_dir() + "/tests/mission_report/data/out_task.xml " + args + " 2>&1";
+  std::ostringstream line_text;
+  line_text << AGARRE_CLI_PATH << " --plugin-path " << agarre::test::plugin_dir() << " run " << agarre::test::source_dir()
+            << "/tests/mission_report/data/out_task.xml " << args << " 2>&1";
+  const std::string line = line_text.str();
   FILE* pipe = ::popen(line.c_str(), "r");
   if (!pipe) return -1;
   std::array<char, 512> buffer{};

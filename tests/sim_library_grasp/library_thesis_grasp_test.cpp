@@ -86,7 +86,7 @@ const std::set<std::string> kKnownPadCollisions = {"cross", "t_shape"};
 }  // namespace
 
 TEST_CASE("every library object that fits the gripper is held at the thesis's grasp", "[grasp][library]") {
-  const ObjectLibrary library = load_object_library(std::string(AGARRE_SIM_DIR_FOR_TESTS) + "/objects");
+  const ObjectLibrary library = load_object_library(AGARRE_SIM_DIR_FOR_TESTS "/objects");
   INFO(library.errors.size() << " library errors");
   REQUIRE(library.errors.empty());
   REQUIRE(library.objects.size() >= 30);

@@ -5,7 +5,7 @@
 
 namespace agarre::sim::test {
 
-std::string arm_urdf() { return std::string(AGARRE_SIM_ROBOTS_DIR) + "/agarre_arm.urdf"; }
+std::string arm_urdf() { return AGARRE_SIM_ROBOTS_DIR "/agarre_arm.urdf"; }
 
 std::unique_ptr<PhysicsWorld> make_world(RobotMode mode, const Eigen::Isometry3d& initial_tcp) {
   std::string error;

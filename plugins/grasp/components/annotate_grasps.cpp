@@ -77,8 +77,12 @@ class AnnotateGrasps final : public Component {
   // "<word>: <sentence>" -> "status: <word>: <sentence>", shortened to fit a 640 px caption.
   static std::string status_line(const std::string& status) {
     constexpr std::size_t max_length = 70;
-    std::string line = "status: " + status;
-    if (line.size() > max_length) line = line.substr(0, max_length - 3) + "...";
+    std::string line = "status: ";
+    line += status;
+    if (line.size() > max_length) {
+      line.resize(max_length - 3);
+      line += "...";
+    }
     return line;
   }
 

@@ -37,8 +37,9 @@ TargetMeasurement measure_target_parameters(const vision::StereoHead& head, cons
   const vision::Reconstruction g1 = vision::reconstruct(head, view.g1.left, view.g1.right, vision::CameraSide::left);
   const vision::Reconstruction g2 = vision::reconstruct(head, view.g2.left, view.g2.right, vision::CameraSide::left);
   if (!g1.ok() || !g2.ok()) {
-    out.error = std::string("grasp point ") + (g1.ok() ? "2" : "1") +
-                " cannot be reconstructed: " + vision::to_string(g1.ok() ? g2.status : g1.status);
+    out.error = g1.ok() ? "grasp point 2" : "grasp point 1";
+    out.error += " cannot be reconstructed: ";
+    out.error += vision::to_string(g1.ok() ? g2.status : g1.status);
     return out;
   }
   TargetParameters t;

@@ -426,7 +426,9 @@ CalibrationRead<StereoCalibration> parse_stereo_calibration_xml(const std::strin
 
 std::string format_stereo_calibration_xml(const StereoCalibration& calibration) {
   std::string out = "<?xml version=\"1.0\"?>\n<!-- agarre stereo head calibration (docs/calibration.md) -->\n";
-  out += std::string("<stereo_head version=\"") + kFormatVersion + "\"";
+  out += "<stereo_head version=\"";
+  out += kFormatVersion;
+  out += '"';
   if (!calibration.name.empty()) out += " name=\"" + escaped(calibration.name) + "\"";
   append_attribute(out, "baseline_m", calibration.head.baseline_m);
   out += ">\n";

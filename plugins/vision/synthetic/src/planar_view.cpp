@@ -81,7 +81,7 @@ std::vector<std::string> planar_view_problems(const StereoHead& head) {
   std::vector<std::string> problems = head.problems();
   const Eigen::Matrix3d r = head.right_from_left_or_ideal().rotation();
   if ((r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > kRotationTolerance)
-    problems.push_back(
+    problems.emplace_back(
         "the right camera is turned with respect to the left one (right_from_left has a rotation): a plane parallel "
         "to the left image plane is not parallel to the right one, and its view is not a similarity");
   return problems;
