@@ -57,7 +57,7 @@ BENCHMARK(BM_LoadLibrary)->Unit(benchmark::kMillisecond);
 // One MPEG-7 image (already decoded) to a polygon with holes.
 void BM_TraceSilhouette(benchmark::State& state) {
   const cv::Mat image =
-      cv::imread(std::string(AGARRE_SIM_OBJECTS_DIR) + "/silhouettes/cup-7.png", cv::IMREAD_GRAYSCALE);
+      cv::imread(AGARRE_SIM_OBJECTS_DIR "/silhouettes/cup-7.png", cv::IMREAD_GRAYSCALE);
   if (image.empty()) {
     state.SkipWithError("silhouettes/cup-7.png not found");
     return;

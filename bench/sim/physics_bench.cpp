@@ -12,7 +12,7 @@ std::unique_ptr<PhysicsWorld> make(RobotMode mode) {
   std::string error;
   auto world = PhysicsWorld::create(PhysicsSettings{}, &error);
   RobotSpec spec;
-  spec.urdf_path = std::string(AGARRE_SIM_ROBOTS_DIR) + "/agarre_arm.urdf";
+  spec.urdf_path = AGARRE_SIM_ROBOTS_DIR "/agarre_arm.urdf";
   spec.mode = mode;
   spec.initial_tcp_pose = RobotSpec::tool_down(Eigen::Vector3d(0.5, 0.0, 0.004));
   if (!world->load_robot(spec, &error)) return nullptr;

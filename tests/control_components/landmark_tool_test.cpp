@@ -34,7 +34,11 @@ struct Run {
 
 Run run_tool(const std::string& arguments, const std::string& dir) {
   const std::string log = dir + "/tool.log";
-  const std::string command = std::string("'") + AGARRE_LANDMARK_TOOL + "' " + arguments + " > '" + log + "' 2>&1";
+  std::string command = "'" AGARRE_LANDMARK_TOOL "' ";
+  command += arguments;
+  command += " > '";
+  command += log;
+  command += "' 2>&1";
   const int status = std::system(command.c_str());
   Run r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

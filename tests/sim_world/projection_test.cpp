@@ -126,7 +126,7 @@ TEST_CASE("the rendered block lies where its outline projects, within 1 px", "[p
     // The fingers hang between the cameras and the block: nearer than the block's top.
     const double top_depth =
         (world->camera_pose(side).inverse() * (block * Eigen::Vector3d(0, 0, world->object_info(0).thickness_m))).z();
-    cv::Mat occluder = depth > 0.0f & depth < static_cast<float>(top_depth - 0.005);
+    cv::Mat occluder = (depth > 0.0f) & (depth < static_cast<float>(top_depth - 0.005));
     cv::Mat visible;
     cv::dilate(occluder, visible, cv::Mat::ones(3, 3, CV_8U));
     visible = visible == 0;

@@ -68,7 +68,9 @@ vision::ObjectDescription describe(const cv::Mat& grey) {
 }
 
 vision::ObjectDescription mpeg7(const std::string& name) {
-  const std::string path = std::string(AGARRE_MPEG7_DIR) + "/" + name + ".png";
+  std::string path = AGARRE_MPEG7_DIR "/";
+  path += name;
+  path += ".png";
   const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
   INFO(path);
   REQUIRE(!image.empty());
