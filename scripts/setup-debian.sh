@@ -5,8 +5,8 @@
 set -euo pipefail
 
 packages=(
-  # toolchain
-  cmake ninja-build g++ pkg-config
+  # toolchain; ccache and mold make rebuilds and CI fast (docs/building.md), the build works without them
+  cmake ninja-build g++ pkg-config ccache mold
   # framework and plugins
   libboost-dev libtinyxml2-dev libspdlog-dev libcli11-dev nlohmann-json3-dev libopencv-dev
   libeigen3-dev
