@@ -7,6 +7,7 @@ agarre_add_algorithm_library(agarre_campaign_core ALIAS campaign_core
   src/scene_writer.cpp
   src/results.cpp
   src/runner.cpp
+  src/mission_record.cpp
   PUBLIC nlohmann_json::nlohmann_json)
 
 # The campaign's figure, on the mission report's charts (OpenCV).

@@ -19,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "agarre/campaign/campaign_figure.hpp"
+#include "agarre/campaign/mission_record.hpp"
 #include "agarre/campaign/plan.hpp"
 #include "agarre/campaign/results.hpp"
 #include "agarre/campaign/runner.hpp"
@@ -83,7 +84,7 @@ fs::path self_dir() {
 
 // The files of one mission: <out>/missions/<scene id>/{scene.xml, calibration.xml, <method>.*}.
 struct MissionFiles {
-  fs::path dir, scene, calibration, report, log, series, video;
+  fs::path dir, scene, calibration, report, log, series, video, job;
 };
 
 MissionFiles files_of(const fs::path& out, const Mission& m) {
@@ -95,37 +96,8 @@ MissionFiles files_of(const fs::path& out, const Mission& m) {
   f.log = f.dir / (m.method + ".log");
   f.series = f.dir / (m.method + "_series.csv");
   f.video = f.dir / (m.method + ".avi");
+  f.job = f.dir / (m.method + "_job.json");  // the campaign's record of the process (mission_record.hpp)
   return f;
-}
-
-MissionResult collect(const Mission& m, const MissionFiles& f, const JobOutcome* o) {
-  MissionResult r;
-  r.mission = m;
-  if (o != nullptr) {
-    r.wall_time_s = o->wall_s;
-    r.exit_code = o->exit_code;
-  }
-  if (o != nullptr && o->timed_out) {
-    r.outcome = "timeout";
-    r.reason = "killed after the campaign's timeout (" + std::to_string(static_cast<int>(o->wall_s)) + " s wall)";
-    return r;
-  }
-  std::ifstream in(f.report);
-  if (!in) {
-    r.outcome = "error";
-    r.reason = o != nullptr && !o->error.empty() ? o->error
-                                                 : "no report (exit code " + std::to_string(r.exit_code) + "; see " + f.log.string() + ")";
-    return r;
-  }
-  try {
-    const nlohmann::json report = nlohmann::json::parse(in);
-    read_report(report, r);
-    if (o == nullptr) r.wall_time_s = report.value("wall_time_s", 0.0);
-  } catch (const std::exception& e) {
-    r.outcome = "error";
-    r.reason = "unreadable report " + f.report.string() + ": " + e.what();
-  }
-  return r;
 }
 
 }  // namespace
@@ -206,6 +178,8 @@ int main(int argc, char** argv) {
   SceneSetup setup;
   setup.robot_mode = o.robot;
   setup.objects_dir = objects_dir.string();
+  // The distractors are the library's, whatever folder the objects come from.
+  setup.distractors_dir = fs::weakly_canonical(repo / "sim/objects").string();
   setup.render_threads = std::max(1, cores / jobs);
   std::vector<Job> list;
   std::vector<MissionFiles> files;
@@ -261,7 +235,10 @@ int main(int argc, char** argv) {
 
   std::vector<MissionResult> results(missions.size());
   if (o.collect) {
-    for (std::size_t k = 0; k < missions.size(); ++k) results[k] = collect(missions[k], files[k], nullptr);
+    for (std::size_t k = 0; k < missions.size(); ++k) {
+      const std::optional<JobOutcome> job = read_job_outcome(files[k].job);
+      results[k] = mission_result(missions[k], files[k].report, files[k].log, job ? &*job : nullptr);
+    }
   } else {
     // agarre run resolves the tasks' relative paths (landmark, scenes) from the repository root.
     fs::current_path(repo);
@@ -269,7 +246,9 @@ int main(int argc, char** argv) {
     std::size_t finished = 0;
     int succeeded = 0;
     run_jobs(list, jobs, [&](std::size_t k, const JobOutcome& outcome) {
-      results[k] = collect(missions[k], files[k], &outcome);
+      if (!write_job_outcome(files[k].job, outcome))
+        std::cerr << "agarre-campaign: cannot write " << files[k].job << " (--collect will not know this mission's exit)\n";
+      results[k] = mission_result(missions[k], files[k].report, files[k].log, &outcome);
       ++finished;
       if (results[k].outcome == "succeeded") ++succeeded;
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

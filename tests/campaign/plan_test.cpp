@@ -112,6 +112,14 @@ TEST_CASE("a scene carries the placement, the friction and the chosen variation 
   CHECK(all.find("friction=\"") != std::string::npos);
   CHECK(all.find("light_intensity=") != std::string::npos);
   CHECK(all.find("<distractor file=\"/lib/disk_40.xml\"/>") != std::string::npos);
+  // Objects from another folder (--objects-dir) still take their distractors from the library.
+  SceneSetup elsewhere = setup;
+  elsewhere.objects_dir = "/silhouettes";
+  elsewhere.distractors_dir = "/lib";
+  const std::string other = scene_xml(m, spec.perturbations, elsewhere);
+  CHECK(other.find("<object file=\"/silhouettes/toy_fish.xml\"") != std::string::npos);
+  CHECK(other.find("<distractor file=\"/lib/disk_40.xml\"/>") != std::string::npos);
+  CHECK(other.find("/silhouettes/disk_40") == std::string::npos);
   CHECK(all.find("mode=\"floating\"") != std::string::npos);
   // The renderer keeps the true head: the scene names no calibration.
   CHECK(all.find("calibration=") == std::string::npos);

@@ -40,7 +40,8 @@ std::string scene_xml(const Mission& m, const Perturbations& p, const SceneSetup
       x += " light_intensity=\"-0.2 0.2\" light_tilt_rad=\"0 0.3\" texture_contrast=\"-0.1 0.1\" noise_sigma=\"0 1.5\" exposure=\"0.85 1.15\"";
     if (p.distractors && !setup.distractors.empty()) {
       x += " distractors=\"0 2\">\n";
-      for (const std::string& d : setup.distractors) x += "    <distractor file=\"" + setup.objects_dir + "/" + d + ".xml\"/>\n";
+      const std::string& folder = setup.distractors_dir.empty() ? setup.objects_dir : setup.distractors_dir;
+      for (const std::string& d : setup.distractors) x += "    <distractor file=\"" + folder + "/" + d + ".xml\"/>\n";
       x += "  </variation>\n";
     } else {
       x += "/>\n";
