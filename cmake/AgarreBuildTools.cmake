@@ -23,11 +23,14 @@ if(AGARRE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   if(AGARRE_CCACHE_PROGRAM)
     # Settings as environment variables of the compiler's process: they apply to this build
     # only and leave the user's own ccache configuration alone. The sloppiness lets the
-    # precompiled headers be cached (ccache manual, "Precompiled headers").
+    # precompiled headers be cached (ccache manual, "Precompiled headers"). The inode cache
+    # keeps the hash of each file between compilations: without it every hit hashed the
+    # 180 MB precompiled header again (about 1.2 s a hit, docs/benchmarks.md).
     set(agarre_launcher ${CMAKE_COMMAND} -E env
       CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
       CCACHE_NOHASHDIR=true
       CCACHE_MAXSIZE=${AGARRE_CCACHE_MAXSIZE}
+      CCACHE_INODECACHE=true
       CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
       ${AGARRE_CCACHE_PROGRAM})
     set(CMAKE_C_COMPILER_LAUNCHER ${agarre_launcher})
