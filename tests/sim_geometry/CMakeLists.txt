@@ -1,6 +1,6 @@
 # Tests of the object geometry (sim/geometry, thesis §1.2.1): polygon checks, triangulation,
 # convex decomposition, mass properties, extrusion, silhouettes, object files and the object
-# library in sim/objects/. Own Catch2 main: the library has no framework dependency.
+# library in sim/objects/. Linked with Catch2's shared main (agarre_catch_main), not the framework: the library has no framework dependency.
 add_executable(agarre_sim_geometry_tests
   shapes.cpp
   polygon_test.cpp

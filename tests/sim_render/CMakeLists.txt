@@ -1,6 +1,7 @@
 # Tests of the offscreen renderer (sim/render): backends, projection against vision::project,
 # outline, depth and mask of known objects, determinism, threads, the sensor model.
-# Own Catch2 main: the library has no framework dependency and neither have its tests.
+# Catch2's shared main (agarre_catch_main), not the framework: the library has no framework
+# dependency and neither have its tests.
 add_executable(agarre_sim_render_tests
   test_meshes.cpp
   test_scene.cpp

@@ -1,5 +1,6 @@
-# Unit tests of the stereo head and calibration model (plugins/vision/camera). Own Catch2 main:
-# the library has no framework dependency and neither have its tests.
+# Unit tests of the stereo head and calibration model (plugins/vision/camera). Catch2's shared
+# main (agarre_catch_main), not the framework: the library has no framework dependency and
+# neither have its tests.
 add_executable(agarre_vision_camera_tests
   rigid_transform_test.cpp
   intrinsics_test.cpp
