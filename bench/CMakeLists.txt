@@ -44,6 +44,11 @@ if(AGARRE_WITH_TRACKING AND AGARRE_WITH_GRASP AND AGARRE_WITH_VISION)
   add_subdirectory(tracking)
 endif()
 
+# The approach's loop per stereo frame over a folder of silhouettes (issue 24).
+if(AGARRE_WITH_TRACKING AND AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION)
+  add_subdirectory(loop)
+endif()
+
 # The control package's benchmarks (control-law step against ViSP, target generator).
 if(AGARRE_WITH_CONTROL AND AGARRE_WITH_VISION)
   add_subdirectory(control)

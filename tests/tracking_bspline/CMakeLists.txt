@@ -8,6 +8,7 @@ add_executable(agarre_tracking_bspline_tests
   characteristic_points_test.cpp
   setup_test.cpp
   rrp_test.cpp
+  polyline_index_test.cpp
   similarity_test.cpp
   tracker_test.cpp
 )

@@ -1,7 +1,9 @@
 // Grasp translation (thesis §5.3.1, §5.3.2, §5.3.3) against ground truth: the grasp found on one view
 // carried by each method to another view, compared with the grasp points mapped by the true
 // transform. Errors in px; the bounds are about twice the errors measured (docs/tracking.md).
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -222,6 +224,87 @@ TEST_CASE("translator parameters out of range are refused naming the parameter",
   b = {};
   b.setup.accuracy_px = -1.0;
   CHECK_THROWS_WITH(BSplineTranslator(b), Catch::Contains("accuracy"));
+}
+
+namespace {
+
+struct SequenceErrors {
+  double worst_px = 0.0;
+  int failures = 0;         // translations refused (the grasp is then searched again, as the tracker does)
+  int tracked_splines = 0;  // translations whose old spline was carried, not set up
+  bool searched = false;    // a grasp was found on the first view
+};
+
+// A grasp tracked along a short sequence (each frame turned 2 deg, scaled 3 %, shifted 3 px:
+// an approach), each frame's grasp translated from the last one's, against the true points.
+SequenceErrors sequence_errors(const cv::Mat& mask, const BSplineTranslationParams& params) {
+  BSplineTranslator translator(params);
+  SequenceErrors out;
+  const auto search = [](const vision::ObjectDescription& object) -> std::optional<grasp::GraspDescription> {
+    grasp::GraspSearcher searcher(search_params());
+    grasp::SearchResult found;
+    if (searcher.search(object, found) != grasp::SearchStatus::ok) return std::nullopt;
+    return *found.best;
+  };
+  cv::Matx33d reference_pose = similarity(0, 1.0, {});
+  const auto first = search(view(mask, reference_pose, 25.0, 1));
+  if (!first) return out;  // no grasp on this view (device4-1 at this scale): nothing to track
+  out.searched = true;
+  grasp::GraspDescription reference = *first, grasp = *first;
+  for (int frame = 1; frame <= 8; ++frame) {
+    const cv::Matx33d pose = similarity(2.0 * frame, std::pow(1.03, frame), {3.0 * frame, -2.0 * frame});
+    const vision::ObjectDescription next = view(mask, pose, 25.0, 1 + frame);
+    const TranslationResult result = translator.translate(grasp, next);
+    if (!result.ok()) {
+      ++out.failures;
+      const auto again = search(next);
+      if (!again) break;  // nothing to track from here
+      grasp = reference = *again;
+      reference_pose = pose;
+      continue;
+    }
+    const cv::Matx33d truth = pose * reference_pose.inv();
+    out.worst_px = std::max(out.worst_px, point_error({result.grasp->point1(), result.grasp->point2()},
+                                                      {apply(truth, reference.point1()), apply(truth, reference.point2())}));
+    out.tracked_splines += result.note.find("tracked on the old object") != std::string::npos;
+    grasp = *result.grasp;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("tracking the spline from frame to frame keeps the translation as accurate as a set-up on every frame",
+          "[translation][mpeg7]") {
+  // The object library's MPEG-7 silhouettes (sim/objects/silhouettes) and two complex outlines.
+  const std::vector<std::string> shapes{"Bone-1",  "Heart-1", "apple-1",        "cellular_phone-1", "cup-7",
+                                        "device2-1", "device4-1", "fork-1",      "hammer-2",         "jar-1",
+                                        "personal_car-1", "spoon-1", "tree-1",   "turtle-1",         "octopus-1",
+                                        "beetle-1"};
+  BSplineTranslationParams set_up_always;
+  set_up_always.reuse_max_error_px = 0.0;
+  int tracked = 0, compared = 0;
+  double reused_sum = 0.0, fresh_sum = 0.0;
+  for (const std::string& name : shapes) {
+    const cv::Mat mask = mpeg7_mask(name);
+    INFO("shape " << name << " (MPEG-7 folder " << AGARRE_MPEG7_DIR << ")");
+    REQUIRE(!mask.empty());
+    const SequenceErrors reused = sequence_errors(mask, {});
+    const SequenceErrors fresh = sequence_errors(mask, set_up_always);
+    if (!reused.searched) continue;
+    std::printf("%s, 8-frame sequence: worst error %.2f px, %d refused, with the spline tracked (%d of 8 carried); "
+                "%.2f px, %d refused, with a set-up on every frame\n",
+                name.c_str(), reused.worst_px, reused.failures, reused.tracked_splines, fresh.worst_px, fresh.failures);
+    CHECK(fresh.tracked_splines == 0);
+    CHECK(reused.failures <= fresh.failures);
+    CHECK(reused.worst_px <= fresh.worst_px + 1.5);  // within the contour noise on any one shape
+    reused_sum += reused.worst_px, fresh_sum += fresh.worst_px, ++compared;
+    tracked += reused.tracked_splines;
+  }
+  std::printf("mean worst error: %.2f px tracked, %.2f px set up on every frame\n", reused_sum / compared,
+              fresh_sum / compared);
+  CHECK(reused_sum <= fresh_sum + 0.25 * compared);  // and no worse on average
+  CHECK(tracked >= 4 * compared);                    // mostly tracked: the set-up is the exception
 }
 
 }  // namespace agarre::tracking::test

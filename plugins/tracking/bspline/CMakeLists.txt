@@ -8,12 +8,14 @@ agarre_add_algorithm_library(agarre_tracking_bspline ALIAS tracking_bspline
   SOURCES
   src/bspline.cpp
   src/characteristic_points.cpp
+  src/polyline_index.cpp
   src/normal_correspondence.cpp
   src/bspline_setup.cpp
   src/bspline_rrp.cpp
   src/similarity.cpp
   src/bspline_tracker.cpp
   src/contour_registration.cpp
+  src/spline_cache.cpp
   src/bspline_translator.cpp
   PUBLIC agarre::tracking_translation agarre::grasp_search opencv_core
   PRIVATE Eigen3::Eigen opencv_imgproc)

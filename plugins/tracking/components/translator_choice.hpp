@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,23 @@ inline constexpr const char* kTranslationDoc =
     "moving camera) or bspline (RRP coordinates on a B-spline carried rigidly onto the new contour, "
     "§4.4, §5.3.1; translation, rotation, scale)";
 
+// The spline cache of the B-spline translators of this plugin's components: the grasp tracker
+// translates from the left object the stereo translation has fitted a spline to the cycle
+// before, so each contour is set up once, not once per component. They all use the default
+// parameters, as a shared cache requires (spline_cache.hpp). Kept while a translator uses it.
+inline std::shared_ptr<SplineCache> shared_spline_cache() {
+  static std::mutex mutex;
+  static std::weak_ptr<SplineCache> shared;
+  const std::lock_guard lock(mutex);
+  auto cache = shared.lock();
+  if (!cache) shared = cache = std::make_shared<SplineCache>(BSplineTranslationParams{}.cached_splines);
+  return cache;
+}
+
 // `name` is one of translation_names() (the parameter's one_of has checked it).
 inline std::unique_ptr<GraspTranslator> make_translator(const std::string& name) {
   if (name == "homography") return std::make_unique<HomographyTranslator>();
-  if (name == "bspline") return std::make_unique<BSplineTranslator>();
+  if (name == "bspline") return std::make_unique<BSplineTranslator>(BSplineTranslationParams{}, shared_spline_cache());
   return std::make_unique<MomentsTranslator>();
 }
 

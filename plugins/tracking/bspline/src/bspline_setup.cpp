@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "agarre/grasp/curvature.hpp"
 #include "normal_correspondence.hpp"
@@ -21,31 +22,69 @@ constexpr double kBulgeSlackPx = 2.0;
 
 int wrap(int index, int n) { return ((index % n) + n) % n; }
 
+// Distance from p to an open polyline of dense samples of a smooth curve: the nearest sample,
+// then the two segments beside it (a third of the cost of trying every segment; the samples are
+// a few pixels apart, so the nearest segment is one of those two).
+double distance_to_samples(cv::Point2d p, std::span<const cv::Point2d> polyline) {
+  std::size_t nearest = 0;
+  double best2 = infinity;
+  for (std::size_t i = 0; i < polyline.size(); ++i) {
+    const cv::Point2d d = polyline[i] - p;
+    const double d2 = d.dot(d);
+    if (d2 < best2) best2 = d2, nearest = i;
+  }
+  for (const std::size_t first : {nearest - 1, nearest}) {
+    if (first >= polyline.size() - 1) continue;  // before the first or after the last segment (wraps)
+    const cv::Point2d a = polyline[first], ab = polyline[first + 1] - a;
+    const double length2 = ab.dot(ab);
+    if (length2 <= 0.0) continue;
+    const double along = std::clamp((p - a).dot(ab) / length2, 0.0, 1.0);
+    const cv::Point2d d = p - (a + along * ab);
+    best2 = std::min(best2, d.dot(d));
+  }
+  return std::sqrt(best2);
+}
+
 // Span j of the spline: its control point P_j (the middle one of the three that influence it)
 // and the contour range [from, to] between its knots (wrapping), where it is split.
-struct Span {
-  int from = 0;
-  int to = 0;
-  cv::Point2d control;
-};
-
 struct SpanError {
   double error_px = 0.0;
   int break_location = -1;  // contour index strictly inside the span's range, -1 if none
   double break_error_px = -1.0;
+  double normal_error_px = 0.0;  // of the span's samples along their normals
+  double distance_px = 0.0;      // of the contour points of its range from the spline
+  bool delete_self = false;      // failure case 1: its control point
+  bool delete_next = false;      // failure case 2: the next one
+};
+
+struct Span {
+  int from = 0;
+  int to = 0;
+  cv::Point2d control;
+  // Set when the span is new or its range changed: its error, and its neighbours' (a control
+  // point shapes three spans), are measured again; the others keep theirs.
+  bool changed = true;
+  SpanError error;
 };
 
 struct Measurement {
-  std::vector<SpanError> spans;
   std::vector<int> delete_controls;  // failure cases 1 and 2
   double accuracy_px = 0.0;
   double normal_error_px = 0.0;
 };
 
+// A span's shape depends on its control point and the two beside it, and its contour points'
+// distances are measured to it and its two neighbours: it is measured again when any span
+// within this many of it changed.
+constexpr int kInfluence = 2;
+// The distance of a contour point is measured to the spline's polyline of this many samples per
+// span, over its own span and the two beside it.
+constexpr int kDistanceSamplesPerSpan = 16;
+
 class Fitter {
  public:
   Fitter(const vision::Contour& contour, const SetupParams& params)
-      : points_(contour.points), params_(params), n_(contour.point_count()) {
+      : points_(contour.points), index_(points_), params_(params), n_(contour.point_count()) {
     tangent_half_ = std::max(2, static_cast<int>(std::lround(params.tangent_fraction * n_)));
     cv::Point2d low = points_.front(), high = points_.front();
     for (const cv::Point2d& p : points_) {
@@ -127,67 +166,108 @@ class Fitter {
     return tangent_intersection(a, b).value_or(0.5 * (points_[a] + points_[b]));
   }
 
-  Measurement measure(const std::vector<Span>& spans) const {
+  // Measures the spans that changed since the last call (and their neighbours), then gathers
+  // the whole spline's errors: after the first call a refinement iteration costs what its
+  // splits changed, not the whole contour again.
+  Measurement measure(std::vector<Span>& spans) const {
     const ClosedBSpline spline(controls(spans));
     const int count = static_cast<int>(spans.size());
-    const int per_span = params_.samples_per_span;
-    Measurement m;
-    m.spans.resize(spans.size());
+    std::vector<char> dirty(spans.size(), 0);
+    for (int j = 0; j < count; ++j)
+      if (spans[j].changed)
+        for (int k = -kInfluence; k <= kInfluence; ++k) dirty[wrap(j + k, count)] = 1;
     // Correspondences of the span starts, shared by consecutive spans.
     std::vector<NormalCorrespondence> starts(spans.size());
     for (int j = 0; j < count; ++j)
-      starts[j] = intersect_normal(points_, spline.point(j), spline.unit_normal(j), range_px_);
-    for (int j = 0; j < count; ++j) {
-      const NormalCorrespondence& start = starts[j];
-      const NormalCorrespondence& end = starts[(j + 1) % count];
-      if (!start.found || normals_cross_first(spline, j, start, end))
-        m.delete_controls.push_back(j);  // case 1: the second of the three control points
-      else if (!end.found)
-        m.delete_controls.push_back((j + 1) % count);  // case 2: the third
-      SpanError& error = m.spans[j];
-      for (int i = 0; i < per_span; ++i) {
-        const double t = j + static_cast<double>(i) / per_span;
-        const NormalCorrespondence c =
-            i == 0 ? start : intersect_normal(points_, spline.point(t), spline.unit_normal(t), range_px_);
-        const double e = c.found ? std::abs(c.signed_distance) : infinity;
-        error.error_px = std::max(error.error_px, e);
-        m.normal_error_px = std::max(m.normal_error_px, e);
-        if (c.found) consider_break(error, spans[j], c.contour_index, e);
-      }
-    }
-    const std::vector<double> distances = distances_to(spline);
+      if (dirty[j] || dirty[wrap(j - 1, count)])
+        starts[j] = intersect_normal(index_, spline.point(j), spline.unit_normal(j), range_px_);
+    // The spline's samples over each dirty span and the two beside it, evaluated once.
+    std::vector<cv::Point2d> samples(static_cast<std::size_t>(count) * kDistanceSamplesPerSpan);
+    std::vector<char> sampled(spans.size(), 0);
     for (int j = 0; j < count; ++j)
-      for (int d = 0; d <= gap(spans[j]); ++d) {
-        const int p = wrap(spans[j].from + d, n_);
-        m.spans[j].error_px = std::max(m.spans[j].error_px, distances[p]);
-        // A knot far from the spline is pulled in by a new knot next to it: the new control
-        // point lies on the knot's tangent, near the knot.
-        const int inward = std::max(1, gap(spans[j]) / 4);
-        const int candidate = d == 0 ? wrap(p + inward, n_) : d == gap(spans[j]) ? wrap(p - inward, n_) : p;
-        consider_break(m.spans[j], spans[j], candidate, distances[p]);
+      if (dirty[j])
+        for (int k = -1; k <= 1; ++k) {
+          const int span = wrap(j + k, count);
+          if (sampled[span]) continue;
+          sampled[span] = 1;
+          for (int i = 0; i < kDistanceSamplesPerSpan; ++i)
+            samples[static_cast<std::size_t>(span) * kDistanceSamplesPerSpan + i] =
+                spline.point(span + static_cast<double>(i) / kDistanceSamplesPerSpan);
+        }
+    std::vector<cv::Point2d> local(3 * kDistanceSamplesPerSpan + 1);
+    for (int j = 0; j < count; ++j) {
+      if (!dirty[j]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const auto from = samples.begin() + static_cast<long>(wrap(j - 1 + k, count)) * kDistanceSamplesPerSpan;
+        std::copy(from, from + kDistanceSamplesPerSpan, local.begin() + k * kDistanceSamplesPerSpan);
       }
-    m.accuracy_px = *std::max_element(distances.begin(), distances.end());
+      local.back() = samples[static_cast<std::size_t>(wrap(j + 2, count)) * kDistanceSamplesPerSpan];
+      if (!sampled[wrap(j + 2, count)]) local.back() = spline.point(j + 2);
+      spans[j].error = measure_span(spline, spans[j], j, starts[j], starts[(j + 1) % count], local);
+    }
+    Measurement m;
+    for (int j = 0; j < count; ++j) {
+      Span& span = spans[j];
+      span.changed = false;
+      if (span.error.delete_self) m.delete_controls.push_back(j);
+      if (span.error.delete_next) m.delete_controls.push_back((j + 1) % count);
+      m.accuracy_px = std::max(m.accuracy_px, span.error.distance_px);
+      m.normal_error_px = std::max(m.normal_error_px, span.error.normal_error_px);
+    }
     std::sort(m.delete_controls.begin(), m.delete_controls.end());
     m.delete_controls.erase(std::unique(m.delete_controls.begin(), m.delete_controls.end()), m.delete_controls.end());
     return m;
   }
 
+  // `local`: the spline's samples from span j - 1 to the start of span j + 2.
+  SpanError measure_span(const ClosedBSpline& spline, const Span& span, int j, const NormalCorrespondence& start,
+                         const NormalCorrespondence& end, std::span<const cv::Point2d> local) const {
+    SpanError error;
+    if (!start.found || normals_cross_first(spline, j, start, end))
+      error.delete_self = true;  // case 1: the second of the three control points
+    else if (!end.found)
+      error.delete_next = true;  // case 2: the third
+    const int per_span = params_.samples_per_span;
+    for (int i = 0; i < per_span; ++i) {
+      const double t = j + static_cast<double>(i) / per_span;
+      const NormalCorrespondence c =
+          i == 0 ? start : intersect_normal(index_, spline.point(t), spline.unit_normal(t), range_px_);
+      const double e = c.found ? std::abs(c.signed_distance) : infinity;
+      error.error_px = std::max(error.error_px, e);
+      error.normal_error_px = std::max(error.normal_error_px, e);
+      if (c.found) consider_break(error, span, c.contour_index, e);
+    }
+    // The span's contour points against the spline around it (its span and the two beside it).
+    for (int d = 0; d <= gap(span); ++d) {
+      const int p = wrap(span.from + d, n_);
+      const double distance = distance_to_samples(points_[p], local);
+      error.error_px = std::max(error.error_px, distance);
+      error.distance_px = std::max(error.distance_px, distance);
+      // A knot far from the spline is pulled in by a new knot next to it: the new control
+      // point lies on the knot's tangent, near the knot.
+      const int inward = std::max(1, gap(span) / 4);
+      const int candidate = d == 0 ? wrap(p + inward, n_) : d == gap(span) ? wrap(p - inward, n_) : p;
+      consider_break(error, span, candidate, distance);
+    }
+    return error;
+  }
+
   // Replaces every span whose error exceeds the accuracy by two spans meeting at its break
   // location; returns how many were split.
-  int split(std::vector<Span>& spans, const Measurement& m) const {
+  int split(std::vector<Span>& spans) const {
     std::vector<Span> refined;
     int splits = 0;
     for (std::size_t j = 0; j < spans.size(); ++j) {
       const Span& span = spans[j];
-      const SpanError& error = m.spans[j];
+      const SpanError& error = span.error;
       int at = error.break_location;
       if (error.error_px > params_.accuracy_px && at < 0 && gap(span) >= 2) at = wrap(span.from + gap(span) / 2, n_);
       if (error.error_px <= params_.accuracy_px || at < 0) {
         refined.push_back(span);
         continue;
       }
-      refined.push_back({span.from, at, control_between(span.from, at)});
-      refined.push_back({at, span.to, control_between(at, span.to)});
+      refined.push_back({span.from, at, control_between(span.from, at), true, {}});
+      refined.push_back({at, span.to, control_between(at, span.to), true, {}});
       ++splits;
     }
     spans = std::move(refined);
@@ -203,6 +283,7 @@ class Fitter {
       const int j = *it;
       const int next = (j + 1) % static_cast<int>(spans.size());
       spans[next].from = spans[j].from;
+      spans[next].changed = true;  // its range grew, and the spline around it changed
       spans.erase(spans.begin() + j);
       ++removed;
     }
@@ -268,20 +349,8 @@ class Fitter {
       error.break_location = index, error.break_error_px = e;
   }
 
-  std::vector<double> distances_to(const ClosedBSpline& spline) const {
-    std::vector<double> distances(points_.size());
-    std::vector<cv::Point2d> polyline;
-    spline.sample(16 * spline.span_count(), polyline);
-    for (std::size_t p = 0; p < points_.size(); ++p) {
-      double best = infinity;
-      for (std::size_t i = 0; i < polyline.size(); ++i)
-        best = std::min(best, distance_to_segment(points_[p], polyline[i], polyline[(i + 1) % polyline.size()]));
-      distances[p] = best;
-    }
-    return distances;
-  }
-
   const std::vector<cv::Point2d>& points_;
+  const PolylineIndex index_;  // of the contour: where the spline's normals cross it
   const SetupParams& params_;
   int n_ = 0;
   int tangent_half_ = 2;
@@ -311,13 +380,9 @@ double max_distance_to_spline(const std::vector<cv::Point2d>& points, const Clos
                               int samples_per_span) {
   std::vector<cv::Point2d> polyline;
   spline.sample(samples_per_span * spline.span_count(), polyline);
+  const PolylineIndex index(polyline);
   double worst = 0.0;
-  for (const cv::Point2d& p : points) {
-    double best = infinity;
-    for (std::size_t i = 0; i < polyline.size(); ++i)
-      best = std::min(best, distance_to_segment(p, polyline[i], polyline[(i + 1) % polyline.size()]));
-    worst = std::max(worst, best);
-  }
+  for (const cv::Point2d& p : points) worst = std::max(worst, index.nearest(p).distance);
   return worst;
 }
 
@@ -350,7 +415,7 @@ SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& pa
       result.deleted_control_points += removed;
       m = fitter.measure(spans);
     }
-    if (reached(m) || fitter.split(spans, m) == 0) break;  // nothing left to split: the contour's resolution
+    if (reached(m) || fitter.split(spans) == 0) break;  // nothing left to split: the contour's resolution
     ++result.iterations;
     m = fitter.measure(spans);
   }

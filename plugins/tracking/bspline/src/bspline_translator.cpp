@@ -81,6 +81,9 @@ std::vector<double> initial_rotations(const vision::ObjectDescription& from, con
 // silhouette differ by noise, and continuity is then the right choice.
 constexpr double kClearlyBetter = 0.9;
 
+// The spline is sampled this finely to measure how far the contour is from it (as the set-up).
+constexpr int kReuseCheckSamplesPerSpan = 16;
+
 // Lower is better: the residual, inflated when samples found no partner.
 double fit_score(const RegistrationResult& fit) { return (fit.rms_residual_px + 0.05) / std::max(fit.inliers, 1); }
 
@@ -103,17 +106,48 @@ void validate(const BSplineTranslationParams& params) {
     throw std::invalid_argument("B-spline translation: min_anisotropy must be in [0, 1)");
   if (params.cached_splines < 1 || params.cached_splines > 1000)
     throw std::invalid_argument("B-spline translation: cached_splines must be in [1, 1000]");
+  if (!(params.reuse_max_error_px >= 0.0 && std::isfinite(params.reuse_max_error_px)))
+    throw std::invalid_argument("B-spline translation: reuse_max_error_px must be >= 0 px (0: no reuse)");
 }
 
-BSplineTranslator::BSplineTranslator(BSplineTranslationParams params) : params_(std::move(params)) {
+BSplineTranslator::BSplineTranslator(BSplineTranslationParams params, std::shared_ptr<SplineCache> cache)
+    : params_(std::move(params)), cache_(std::move(cache)) {
   validate(params_);
+  if (!cache_) cache_ = std::make_shared<SplineCache>(params_.cached_splines);
 }
 
-const BSplineTranslator::CachedSpline* BSplineTranslator::spline_for(const vision::ObjectDescription& object,
-                                                                     std::string& reason) {
-  const std::vector<cv::Point2d>& contour = object.external().points;
-  for (const CachedSpline& cached : cache_)
-    if (cached.contour == contour) return &cached;
+bool BSplineTranslator::fits_as_set_up(const ClosedBSpline& spline, const std::vector<cv::Point2d>& contour) const {
+  return params_.reuse_max_error_px > 0.0 &&
+         max_distance_to_spline(contour, spline, kReuseCheckSamplesPerSpan) <= params_.reuse_max_error_px;
+}
+
+std::optional<ClosedBSpline> BSplineTranslator::carried_spline(const vision::ObjectDescription& object) const {
+  const auto newest = cache_->newest();
+  if (!newest || params_.reuse_max_error_px <= 0.0) return std::nullopt;
+  // Consecutive frames: centroid onto centroid, scale from the areas, no turn.
+  const CachedSpline& last = *newest;
+  ClosedBSpline carried = last.spline;
+  const double scale = std::sqrt(object.moments.area_px2 / std::max(last.area_px2, 1e-9));
+  const Similarity initial = Similarity::about(last.centroid, scale, 0.0, object.moments.centroid - last.centroid);
+  carried.transform(initial.linear(), initial.translation);
+  const PolylineIndex contour(object.external().points);
+  const RegistrationResult fit = register_to_contour(carried, contour, params_.registration);
+  if (!fit.ok || fit.rms_residual_px > params_.accept_rms_residual_px) return std::nullopt;
+  if (!fits_as_set_up(carried, object.external().points)) return std::nullopt;
+  return carried;
+}
+
+std::shared_ptr<const CachedSpline> BSplineTranslator::remember(const vision::ObjectDescription& object,
+                                                                ClosedBSpline spline, bool set_up) {
+  vision::Contour sampled = sampled_contour(spline, params_.sampling);
+  return cache_->insert({object.external().points, object.moments.centroid, object.moments.area_px2, std::move(spline),
+                         std::move(sampled), set_up});
+}
+
+std::shared_ptr<const CachedSpline> BSplineTranslator::spline_for(const vision::ObjectDescription& object,
+                                                                  std::string& reason) {
+  if (auto cached = cache_->find(object.external().points)) return cached;
+  if (auto carried = carried_spline(object)) return remember(object, std::move(*carried), false);
   SetupResult setup = set_up_bspline(object.external(), params_.setup);
   if (!setup.ok) {
     reason = "no B-spline could be set up on the old contour: " + setup.reason;
@@ -127,10 +161,7 @@ const BSplineTranslator::CachedSpline* BSplineTranslator::spline_for(const visio
     reason = why.str();
     return nullptr;
   }
-  if (static_cast<int>(cache_.size()) >= params_.cached_splines) cache_.pop_back();
-  vision::Contour sampled = sampled_contour(setup.spline, params_.sampling);
-  cache_.push_front({contour, std::move(setup.spline), std::move(sampled)});
-  return &cache_.front();
+  return remember(object, std::move(setup.spline), true);
 }
 
 TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& grasp,
@@ -144,7 +175,7 @@ TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& gr
     return result;
   }
   std::string reason;
-  const CachedSpline* before = spline_for(old_object, reason);
+  const std::shared_ptr<const CachedSpline> before = spline_for(old_object, reason);
   if (!before) {
     result.status = TranslationStatus::spline_failed;
     result.reason = reason;
@@ -169,11 +200,12 @@ TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& gr
     return fit.ok && fit.rms_residual_px <= params_.accept_rms_residual_px &&
            fit.inliers >= params_.accept_inlier_fraction * params_.registration.samples;
   };
+  const PolylineIndex new_contour(object.external().points);
   for (const double angle : initial_rotations(old_object, object, params_.min_anisotropy)) {
     ClosedBSpline moved = before->spline;
     const Similarity initial = Similarity::about(c_old, scale, angle, c_new - c_old);
     moved.transform(initial.linear(), initial.translation);
-    const RegistrationResult fit = register_to_contour(moved, object.external().points, params_.registration);
+    const RegistrationResult fit = register_to_contour(moved, new_contour, params_.registration);
     if (!fit.ok) {
       failures = fit.reason;
       continue;
@@ -203,11 +235,17 @@ TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& gr
   result.mapped1 = *p1;
   result.mapped2 = *p2;
   std::ostringstream note;
-  note << "spline of " << best.control_point_count() << " control points fitted by " << best_fit.iterations
-       << " iterations, RMS residual " << best_fit.rms_residual_px << " px";
+  note << "spline of " << best.control_point_count() << " control points (" << (before->set_up ? "set up" : "tracked")
+       << " on the old object) fitted by " << best_fit.iterations << " iterations, RMS residual "
+       << best_fit.rms_residual_px << " px";
   result.note = note.str();
   finish_translation(grasp, object, result);
-  if (result.ok()) last_spline_ = std::move(best);
+  if (!result.ok()) return result;
+  // The moved spline is the new object's, when it fits it as a set-up would: the next frame's
+  // translation of this grasp finds it instead of setting up a spline again.
+  if (!cache_->find(object.external().points) && fits_as_set_up(best, object.external().points))
+    remember(object, best, false);
+  last_spline_ = std::move(best);
   return result;
 }
 

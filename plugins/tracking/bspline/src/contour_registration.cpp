@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include "normal_correspondence.hpp"
 
 namespace agarre::tracking {
 
@@ -12,38 +11,6 @@ namespace {
 
 // The tangents of spline and contour must agree within 60 degrees for a pair to count.
 constexpr double kMinTangentCosine = 0.5;
-
-struct ContourPoint {
-  cv::Point2d point;
-  cv::Point2d tangent;  // unit, the direction the contour runs there
-};
-
-// The point of the closed polyline nearest to p: brute force over the vertices (a few hundred:
-// cheaper than building a search tree for one registration), refined on the two segments
-// around the nearest vertex.
-ContourPoint nearest_on_contour(const std::vector<cv::Point2d>& contour, cv::Point2d p) {
-  const std::size_t n = contour.size();
-  std::size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) {
-    const cv::Point2d d = contour[i] - p;
-    const double d2 = d.dot(d);
-    if (d2 < best) best = d2, nearest = i;
-  }
-  ContourPoint result{contour[nearest], {}};
-  best = std::numeric_limits<double>::infinity();
-  for (const std::size_t first : {(nearest + n - 1) % n, nearest}) {
-    const cv::Point2d a = contour[first], b = contour[(first + 1) % n];
-    const cv::Point2d ab = b - a;
-    const double length2 = ab.dot(ab);
-    if (length2 <= 0.0) continue;
-    const double t = std::clamp((p - a).dot(ab) / length2, 0.0, 1.0);
-    const cv::Point2d q = a + t * ab;
-    const double d2 = (q - p).dot(q - p);
-    if (d2 < best) best = d2, result = {q, ab / std::sqrt(length2)};
-  }
-  return result;
-}
 
 double bounding_diagonal(const std::vector<cv::Point2d>& points) {
   cv::Point2d low(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
@@ -69,14 +36,14 @@ std::optional<std::string> validate(const ContourRegistrationParams& params) {
   return std::nullopt;
 }
 
-RegistrationResult register_to_contour(ClosedBSpline& spline, const std::vector<cv::Point2d>& contour,
+RegistrationResult register_to_contour(ClosedBSpline& spline, const PolylineIndex& contour,
                                        const ContourRegistrationParams& params) {
   RegistrationResult result;
   if (const auto invalid = validate(params)) {
     result.reason = *invalid;
     return result;
   }
-  if (spline.empty() || contour.size() < 3) {
+  if (spline.empty() || contour.points().size() < 3) {
     result.reason = spline.empty() ? "the spline is empty" : "the contour has fewer than 3 points";
     return result;
   }
@@ -96,9 +63,13 @@ RegistrationResult register_to_contour(ClosedBSpline& spline, const std::vector<
       const cv::Point2d p = spline.point_at(s);
       const cv::Point2d normal = spline.normal_at(s);
       if (normal.dot(normal) == 0.0) continue;
-      const ContourPoint q = nearest_on_contour(contour, p);
+      const PolylineIndex::Nearest q = contour.nearest(p);
+      if (q.segment < 0 || q.distance > range) continue;
+      const std::size_t n = contour.points().size();
+      const cv::Point2d run = contour.points()[(static_cast<std::size_t>(q.segment) + 1) % n] -
+                              contour.points()[static_cast<std::size_t>(q.segment)];
       const cv::Point2d tangent = spline.unit_tangent(s * spline.span_count());
-      if (std::hypot(q.point.x - p.x, q.point.y - p.y) > range || q.tangent.dot(tangent) < kMinTangentCosine) continue;
+      if (run.dot(tangent) < kMinTangentCosine * cv::norm(run)) continue;
       measurements.push_back({p, normal, (q.point - p).dot(normal)});
     }
     const SimilarityFit fit = fit_similarity(measurements, params.fit, inlier);

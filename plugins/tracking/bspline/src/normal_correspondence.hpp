@@ -2,9 +2,11 @@
 // refinement step): the correspondence p_c of a spline point p_s.
 #pragma once
 
-#include <vector>
+#include <span>
 
 #include <opencv2/core/types.hpp>
+
+#include "agarre/tracking/polyline_index.hpp"
 
 namespace agarre::tracking {
 
@@ -15,15 +17,12 @@ struct NormalCorrespondence {
   cv::Point2d point;
 };
 
-// The intersection of the line origin + lambda * normal with the closed polyline `contour`
-// nearest to the origin, within |lambda| <= range.
-NormalCorrespondence intersect_normal(const std::vector<cv::Point2d>& contour, cv::Point2d origin,
-                                      cv::Point2d normal, double range);
+// The intersection of the line origin + lambda * normal with the closed polyline of `contour`
+// (indexed) nearest to the origin, within |lambda| <= range.
+NormalCorrespondence intersect_normal(const PolylineIndex& contour, cv::Point2d origin, cv::Point2d normal,
+                                      double range);
 
 // Parameters (lambda, mu) where the lines a + lambda * na and b + mu * nb meet; false when parallel.
 bool intersect_lines(cv::Point2d a, cv::Point2d na, cv::Point2d b, cv::Point2d nb, double& lambda, double& mu);
-
-// Distance from p to the segment [a, b].
-double distance_to_segment(cv::Point2d p, cv::Point2d a, cv::Point2d b);
 
 }  // namespace agarre::tracking

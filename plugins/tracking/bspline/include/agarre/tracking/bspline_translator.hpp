@@ -4,7 +4,7 @@
 // the grasp points on the moved samples. The third GraspTranslator, beside moments and homography.
 #pragma once
 
-#include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +12,7 @@
 #include "agarre/tracking/bspline_setup.hpp"
 #include "agarre/tracking/contour_registration.hpp"
 #include "agarre/tracking/grasp_translator.hpp"
+#include "agarre/tracking/spline_cache.hpp"
 
 namespace agarre::tracking {
 
@@ -45,7 +46,13 @@ struct BSplineTranslationParams {
   double min_anisotropy = 0.02;
   // Splines kept for the objects seen last (algorithm 5.2 translates every grasp of the
   // tracking window from its own object: one set-up per object, not per translation).
-  int cached_splines = 12;
+  int cached_splines = 24;  // left and right objects, when shared by the tracker and the stereo translation
+  // The spline of an object is also the one registered on it (by a translation, or carried over
+  // from the object cached last) when no contour point is farther than this from it (px): the
+  // spline is then tracked from frame to frame, as in §5.3.1, instead of set up again on each
+  // new contour (a set-up costs a few milliseconds on a complex outline, a registration a
+  // tenth of that). 0: a set-up for every new object.
+  double reuse_max_error_px = 1.5;
 };
 
 // Throws std::invalid_argument naming the parameter when a value is out of range.
@@ -53,7 +60,9 @@ void validate(const BSplineTranslationParams& params);
 
 class BSplineTranslator final : public GraspTranslator {
  public:
-  explicit BSplineTranslator(BSplineTranslationParams params = {});
+  // `cache` may be shared with the other translators that see the same objects and use the
+  // same parameters (the tracker and the stereo translation); null: a cache of its own.
+  explicit BSplineTranslator(BSplineTranslationParams params = {}, std::shared_ptr<SplineCache> cache = nullptr);
   std::string_view name() const override { return "bspline"; }
   TranslationResult translate(const grasp::GraspDescription& grasp, const vision::ObjectDescription& object) override;
   const BSplineTranslationParams& params() const { return params_; }
@@ -61,16 +70,18 @@ class BSplineTranslator final : public GraspTranslator {
   const ClosedBSpline& last_spline() const { return last_spline_; }
 
  private:
-  struct CachedSpline {
-    std::vector<cv::Point2d> contour;  // the key: the old external contour's points
-    ClosedBSpline spline;
-    vision::Contour sampled;
-  };
-  // The spline set up on `object`'s external contour (cached); nullptr with `reason` set.
-  const CachedSpline* spline_for(const vision::ObjectDescription& object, std::string& reason);
+  // The spline of `object`'s external contour (cached, carried or set up); null with `reason`
+  // set.
+  std::shared_ptr<const CachedSpline> spline_for(const vision::ObjectDescription& object, std::string& reason);
+  // The newest cached spline registered on `object` when it fits as a set-up would; else nullopt.
+  std::optional<ClosedBSpline> carried_spline(const vision::ObjectDescription& object) const;
+  // Whether `spline` may stand for a set-up on `contour` (reuse_max_error_px).
+  bool fits_as_set_up(const ClosedBSpline& spline, const std::vector<cv::Point2d>& contour) const;
+  std::shared_ptr<const CachedSpline> remember(const vision::ObjectDescription& object, ClosedBSpline spline,
+                                               bool set_up);
 
   BSplineTranslationParams params_;
-  std::deque<CachedSpline> cache_;
+  std::shared_ptr<SplineCache> cache_;
   ClosedBSpline last_spline_;
 };
 

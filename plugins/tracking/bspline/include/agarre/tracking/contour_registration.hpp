@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "agarre/tracking/bspline.hpp"
+#include "agarre/tracking/polyline_index.hpp"
 #include "agarre/tracking/similarity.hpp"
 
 namespace agarre::tracking {
@@ -41,9 +42,10 @@ struct RegistrationResult {
   double rms_residual_px = 0.0;  // of those samples, along the normals, after the last fit
 };
 
-// Moves `spline` onto `contour` (closed polyline, either orientation of the object's contour
-// as extracted: clockwise). On failure the spline is left where it was.
-RegistrationResult register_to_contour(ClosedBSpline& spline, const std::vector<cv::Point2d>& contour,
+// Moves `spline` onto `contour` (the index of a closed polyline, the object's contour as
+// extracted: clockwise). On failure the spline is left where it was. Each sample's partner is
+// found through the index: O(samples) per round, not O(samples x contour points).
+RegistrationResult register_to_contour(ClosedBSpline& spline, const PolylineIndex& contour,
                                        const ContourRegistrationParams& params = {});
 
 }  // namespace agarre::tracking

@@ -1,0 +1,47 @@
+// The splines of the objects seen last, one per external contour, shared by the B-spline
+// translators that see the same objects: the grasp tracker translates each frame's grasp from
+// the object the stereo translation has already fitted a spline to (thesis §5.3.1: a spline is
+// set up once and then tracked). Entries are immutable and handed out by shared pointer, so a
+// translator may keep using one that another evicts; the cache itself is thread-safe.
+#pragma once
+
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <opencv2/core/types.hpp>
+
+#include "agarre/tracking/bspline.hpp"
+#include "agarre/vision/contour.hpp"
+
+namespace agarre::tracking {
+
+struct CachedSpline {
+  std::vector<cv::Point2d> contour;  // the key: the object's external contour points
+  cv::Point2d centroid;              // of the object, for the initial pose of a carried spline
+  double area_px2 = 0.0;
+  ClosedBSpline spline;
+  vision::Contour sampled;  // the samples that carry the RRP coordinates
+  bool set_up = true;       // else tracked: registered on this contour from an earlier object's
+};
+
+class SplineCache {
+ public:
+  explicit SplineCache(int capacity) : capacity_(capacity) {}
+
+  // The entry of exactly this contour, or null.
+  std::shared_ptr<const CachedSpline> find(const std::vector<cv::Point2d>& contour) const;
+  // The entry added last, or null.
+  std::shared_ptr<const CachedSpline> newest() const;
+  // Adds the entry (the oldest is dropped beyond the capacity), unless one of the same contour
+  // is there already: returns the one kept.
+  std::shared_ptr<const CachedSpline> insert(CachedSpline entry);
+
+ private:
+  const int capacity_;
+  mutable std::mutex mutex_;
+  std::deque<std::shared_ptr<const CachedSpline>> entries_;  // newest first
+};
+
+}  // namespace agarre::tracking

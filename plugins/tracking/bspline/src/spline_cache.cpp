@@ -1,0 +1,28 @@
+#include "agarre/tracking/spline_cache.hpp"
+
+#include <algorithm>
+
+namespace agarre::tracking {
+
+std::shared_ptr<const CachedSpline> SplineCache::find(const std::vector<cv::Point2d>& contour) const {
+  const std::lock_guard lock(mutex_);
+  for (const auto& entry : entries_)
+    if (entry->contour == contour) return entry;
+  return nullptr;
+}
+
+std::shared_ptr<const CachedSpline> SplineCache::newest() const {
+  const std::lock_guard lock(mutex_);
+  return entries_.empty() ? nullptr : entries_.front();
+}
+
+std::shared_ptr<const CachedSpline> SplineCache::insert(CachedSpline entry) {
+  const std::lock_guard lock(mutex_);
+  for (const auto& known : entries_)
+    if (known->contour == entry.contour) return known;
+  entries_.push_front(std::make_shared<const CachedSpline>(std::move(entry)));
+  while (static_cast<int>(entries_.size()) > std::max(capacity_, 1)) entries_.pop_back();
+  return entries_.front();
+}
+
+}  // namespace agarre::tracking
