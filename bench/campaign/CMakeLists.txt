@@ -16,6 +16,12 @@ agarre_add_algorithm_library(agarre_campaign_figure ALIAS campaign_figure
   SOURCES src/campaign_figure.cpp
   PUBLIC agarre::campaign_core agarre::mission_report opencv_core)
 
+# Any folder of silhouette images as object files (--silhouettes), checked by the simulation's loader.
+agarre_add_algorithm_library(agarre_campaign_objects ALIAS campaign_objects
+  SOURCES src/silhouette_objects.cpp
+  PUBLIC agarre::sim_geometry)
+
 add_executable(agarre-campaign main.cpp)
-target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core agarre::campaign_figure opencv_imgcodecs CLI11::CLI11)
+target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core agarre::campaign_figure agarre::campaign_objects
+  opencv_imgcodecs CLI11::CLI11)
 agarre_set_warnings(agarre-campaign)

@@ -24,6 +24,7 @@
 #include "agarre/campaign/results.hpp"
 #include "agarre/campaign/runner.hpp"
 #include "agarre/campaign/scene_writer.hpp"
+#include "agarre/campaign/silhouette_objects.hpp"
 
 namespace fs = std::filesystem;
 using namespace agarre::campaign;
@@ -34,6 +35,7 @@ struct Options {
   std::string repo = ".";
   std::string objects = "all";
   std::string objects_dir = "sim/objects";
+  std::string silhouettes;  // a folder of images, made into objects in <out>/objects
   int poses = 1;
   int variants = 1;
   std::string perturb = "all";
@@ -108,6 +110,9 @@ int main(int argc, char** argv) {
   app.add_option("--repo", o.repo, "The agarre repository (tasks, behaviors, objects are found from it)")->capture_default_str();
   app.add_option("--objects", o.objects, "Comma-separated object names of the library, or 'all'")->capture_default_str();
   app.add_option("--objects-dir", o.objects_dir, "The object library, relative to --repo")->capture_default_str();
+  app.add_option("--silhouettes", o.silhouettes,
+                 "A folder of binary silhouette images: each becomes an object (10 cm longest side, docs/campaign.md) in "
+                 "<out>/objects, used as --objects-dir");
   app.add_option("--poses", o.poses, "Poses per object (placements drawn from the seed)")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--variants", o.variants, "Perturbation draws per pose")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--perturb", o.perturb, "all, none or a list of calibration,lighting,pose,friction,distractors")->capture_default_str();
@@ -138,6 +143,20 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path repo = fs::weakly_canonical(fs::absolute(o.repo));
+  if (!o.silhouettes.empty() && !o.collect) {
+    try {
+      const SilhouetteObjects made = write_silhouette_objects(o.silhouettes, fs::absolute(o.out) / "objects");
+      std::printf("silhouettes: %zu objects in %s (%zu scaled down to fit the gripper), %zu refused\n",
+                  made.objects.size(), (fs::absolute(o.out) / "objects").c_str(), made.scaled_down.size(),
+                  made.rejected.size());
+      for (const std::string& note : made.scaled_down) std::printf("  scaled %s\n", note.c_str());
+      for (const std::string& why : made.rejected) std::printf("  refused %s\n", why.c_str());
+    } catch (const std::exception& e) {
+      std::cerr << "agarre-campaign: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  if (!o.silhouettes.empty()) o.objects_dir = (fs::absolute(o.out) / "objects").string();
   const fs::path objects_dir = fs::weakly_canonical(repo / o.objects_dir);
   if (!fs::is_directory(objects_dir)) {
     std::cerr << "agarre-campaign: --objects-dir: no folder " << objects_dir << "\n";

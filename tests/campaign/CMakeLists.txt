@@ -7,8 +7,9 @@ if(TARGET agarre_mission AND TARGET agarre::sim_world AND NOT TARGET agarre::cam
 endif()
 if(TARGET agarre::campaign_core AND TARGET agarre::grasp_baselines)
   add_executable(agarre_campaign_tests plan_test.cpp results_test.cpp runner_test.cpp baseline_grasps_test.cpp
-                                       figure_test.cpp mission_record_test.cpp)
-  target_link_libraries(agarre_campaign_tests PRIVATE agarre_catch_main agarre::campaign_core agarre::campaign_figure agarre::grasp_baselines
+                                       figure_test.cpp mission_record_test.cpp silhouette_objects_test.cpp)
+  target_link_libraries(agarre_campaign_tests PRIVATE agarre_catch_main agarre::campaign_core agarre::campaign_figure agarre::campaign_objects agarre::grasp_baselines
+                                                      opencv_imgcodecs opencv_imgproc
                                                       Catch2::Catch2)
   agarre_set_warnings(agarre_campaign_tests)
   catch_discover_tests(agarre_campaign_tests TEST_PREFIX "campaign: ")
