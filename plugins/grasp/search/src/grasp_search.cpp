@@ -145,9 +145,10 @@ void GraspSearcher::add_facing_point_candidates(const vision::ObjectDescription&
   // whole contour with exhaustive_refinement.
   const int radius = params_.exhaustive_refinement ? n / 2 : params_.refine_radius_points;
   const int corner_count = std::min(n, 2 * radius + 1);
+  const ContourSupport support(points);
   for (int r = 0; r < static_cast<int>(result.regions.size()); ++r) {
     const GraspRegion& region = result.regions[r];
-    const std::optional<int> corner = facing_point(object, region);
+    const std::optional<int> corner = facing_point(object, region, support);
     if (!corner) continue;
     const cv::Point2d across(-region.inward_normal.y, region.inward_normal.x);
     GraspCandidate candidate;
