@@ -17,7 +17,7 @@
   <input name="tcp_pose" to="pre.tcp_pose close.tcp_pose lift.tcp_pose backoff.tcp_pose reopen.tcp_pose retreat.tcp_pose halt.tcp_pose guard.tcp_pose"
          doc="The tool pose [x y z qx qy qz qw] in the world (connect with delay=1: the arm's own output)"/>
   <input name="view_pose" to="close.view_pose" doc="The tool pose, delay=1 (the pose the last grasp points were seen from)"/>
-  <input name="holding" to="close.holding lift.holding" doc="Both fingers press the object (sim.finger_contacts)"/>
+  <input name="holding" to="close.holding lift.holding halt.holding" doc="Both fingers press the object (sim.finger_contacts)"/>
   <input name="table_contact" to="close.table_contact guard.table_contact" doc="A finger touches the table"/>
   <input name="touched" to="lift.touched" doc="Name of the object held"/>
   <input name="width_m" to="close.width_m" doc="The gripper's opening (sim.gripper's width_m)"/>
@@ -66,8 +66,9 @@
   <component id="retreat" type="mission.retreat">  <!-- rise with the fingers open before a retry -->
     <param name="rise_m" value="0.10"/>
   </component>
-  <component id="halt" type="mission.retreat">     <!-- safe stop: zero velocity, gripper open -->
+  <component id="halt" type="mission.retreat">     <!-- safe stop: zero velocity; the gripper opens, or keeps holding a held object -->
     <param name="rise_m" value="0"/>
+    <param name="gripper_when_holding" value="hold"/>
   </component>
 
   <component id="motion" type="sequencing.arbiter">

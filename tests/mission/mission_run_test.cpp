@@ -37,15 +37,15 @@ std::vector<std::string> split(const std::string& line) {
   return out;
 }
 
-MissionRun run_mission(const std::string& task) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("agarre_mission_" + task);
+MissionRun run_mission(const std::string& task, const std::string& extra_args = "", const std::string& tag = "") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("agarre_mission_" + task + tag);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   // The task's relative paths (scene, landmark) are the repository's.
   const std::string cmd = "cd " + agarre::test::source_dir() + " && " + AGARRE_CLI_PATH + " run tasks/" + task +
                           ".xml --quiet --report " + (dir / "report.json").string() + " --set series.file=" +
                           (dir / "series.csv").string() + " --set video.video=" + (dir / "mission.avi").string() +
-                          " --set video.every=1000000 --set mission/lift.hold_s=0.5 2>&1";
+                          " --set video.every=1000000 --set mission/lift.hold_s=0.5 " + extra_args + " 2>&1";
   MissionRun run;
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p);
@@ -89,4 +89,20 @@ TEST_CASE("the floating gripper grasps the scene's object from rendered images a
 
 TEST_CASE("the arm grasps the scene's object from rendered images and lifts it", "[mission][sim]") {
   check_lifted(run_mission("grasp_mission"));
+}
+
+TEST_CASE("a safe stop during the lift keeps the object in the gripper", "[mission][sim]") {
+  // A lift of 50 cm leaves the workspace: the guard trips mid-lift and the mission stops safely.
+  const MissionRun run = run_mission("grasp_mission", "--set mission/lift.lift_m=0.5", "_lift_too_high");
+  INFO(run.log);
+  REQUIRE(run.report.is_object());
+  CHECK(run.report.value("outcome", "") == "failed");
+  const nlohmann::json& history = run.report["sequencer"]["history"];
+  bool stopped_holding = false;
+  for (const nlohmann::json& step : history)
+    if (step.value("state", "") == "safe_stop" && step.value("detail", "").find("gripper hold (an object was held)") != std::string::npos)
+      stopped_holding = true;
+  CHECK(stopped_holding);
+  // The ground truth: the object is still up with the gripper when the run ends, not on the table.
+  CHECK(run.object_end_z - run.object_start_z > 0.05);
 }

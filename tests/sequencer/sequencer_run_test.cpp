@@ -124,7 +124,18 @@ TEST_CASE("safe_stop ends by its own default timeout when nothing signals 'stopp
   CHECK(states_of(r) == "pre_position > grasp_approach > safe_stop > failed");
   CHECK(r.history[2].left->event == "timeout");
   CHECK(r.history[2].left->time_s - r.history[2].entered_time_s == Approx(0.3));
-  CHECK(r.reason == "'lost' in grasp_approach after 0 recoveries (max_reacquire = 0) (mission: no way out of 'safe_stop' within 0.3 s)");
+  // The cause is the 'lost' signal (no detail here), not the safe stop's own timeout.
+  CHECK(r.reason == "'lost' in grasp_approach after 0 recoveries (max_reacquire = 0)");
+}
+
+TEST_CASE("a failure's reason names the signal that caused it, not the safe stop's end", "[run]") {
+  MissionSpec spec{{{"pre", "1:positioned"}, {"approach", "2:lost:no_object_in_the_left_image"},
+                    {"stop", "1:finished:tcp_at_300_mm_gripper_open"}}};
+  spec.sequencer_params = "    <param name=\"max_reacquire\" value=\"0\"/>\n";
+  const auto t = run_mission(spec);
+  const auto& r = report_of(t);
+  CHECK(states_of(r) == "pre_position > grasp_approach > safe_stop > failed");
+  CHECK(r.reason == "'lost' in grasp_approach after 0 recoveries (max_reacquire = 0) (approach: no_object_in_the_left_image)");
 }
 
 TEST_CASE("a component's failed step is a fault: safe_stop, then failed, with the exception's text", "[run]") {

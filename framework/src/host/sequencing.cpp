@@ -309,14 +309,16 @@ void SequencerRun::offer(const std::string& event, const Signal& cause) {
     report_.outcome = std::string(to_string(st.outcome));
     report_.reason = s.reason();
     if (report_.reason.empty()) report_.reason = "reached '" + to + "'";
-    // The last signal that carried a detail says where a failure came from (a failed step's
-    // exception text, a timeout's limit).
+    // The signal that decided the failure says where it came from (a failed step's exception
+    // text, a timeout's limit, the guard's limit): the one that left the machine's failure
+    // state, else the last signal that carried a detail (not the stop's own 'finished').
     if (st.outcome == Outcome::failed) {
-      for (auto it = report_.history.rbegin(); it != report_.history.rend(); ++it)
-        if (it->left && !it->left->detail.empty()) {
-          report_.reason += " (" + it->left->component + ": " + it->left->detail + ")";
-          break;
-        }
+      const std::string decided_in = s.failure_state();
+      const auto decided = std::find_if(report_.history.rbegin(), report_.history.rend(), [&](const StateVisit& visit) {
+        return visit.left && !visit.left->detail.empty() && (decided_in.empty() || visit.state == decided_in);
+      });
+      if (decided != report_.history.rend())
+        report_.reason += " (" + decided->left->component + ": " + decided->left->detail + ")";
     }
   }
   for (const auto& cb : callbacks_) cb(tr);

@@ -1,11 +1,13 @@
 // mission.retreat: the recovery motions of the mission (issue 8): back off and look again
-// (re_acquire, re_position), reopen, retreat before a retry, and the safe stop (zero velocity,
-// gripper open). On each visit: the gripper command, a rise of rise_m along world +Z (capped at
-// max_height_m), then, once there and wait_s after the visit began, the signal `finished` (not
-// `done`: that one ends the whole run).
+// (re_acquire, re_position), reopen, retreat before a retry, and the safe stop (zero velocity; the
+// gripper opens, or keeps an object it holds). On each visit: the gripper command, a rise of
+// rise_m along world +Z (capped at max_height_m), then, once there and wait_s after the visit
+// began, the signal `finished` (not `done`: that one ends the whole run). When both fingers press
+// an object as the visit begins (`holding`), the visit commands gripper_when_holding instead: a
+// safe stop during the lift must not drop the object in mid-air (issue 17).
 //
 //   tcp_pose --->+-----------------+--> velocity  [vx vy vz wx wy wz] (e frame; zero when rise_m = 0)
-//                | mission.retreat |--> gripper   the gripper command ('open' by default)
+//   holding  --->| mission.retreat |--> gripper   the gripper command ('open' by default)
 //                +-----------------+--> status
 #include "mission_component.hpp"
 
@@ -21,10 +23,20 @@ class Retreat final : public Component {
     declare_parameter("gripper", gripper_command_, std::string("open"), "Gripper command while retreating; none: no command")
         .one_of({"open", "close", "hold", "none"});
     declare_parameter("wait_s", wait_s_, 0.5, "Shortest time in the state before 'finished' (the gripper moves)").range(0.0, 60.0).units("s");
+    declare_parameter("gripper_when_holding", holding_command_, std::string("same"),
+                      "Gripper command of a visit that begins with an object between the fingers (the holding input); "
+                      "same: the gripper parameter")
+        .one_of({"same", "open", "close", "hold", "none"});
   }
 
   void step(const StepContext& ctx) override {
-    if (gripper_command_ != "none") gripper_.write() = gripper_command_;
+    if (visit_.begin(ctx.cycle())) {
+      const bool holding = holding_.get() && *holding_.get();
+      command_ = holding && holding_command_ != "same" ? holding_command_ : gripper_command_;
+      held_at_start_ = holding;
+      goal_set_ = false;
+    }
+    if (command_ != "none") gripper_.write() = command_;
     const std::vector<double>* pose_in = tcp_pose_.get();
     const auto pose = pose_in ? pose_from_vector(*pose_in) : std::nullopt;
     if (!pose) {
@@ -32,7 +44,8 @@ class Retreat final : public Component {
       status_.write() = "no_pose: holding still";
       return;
     }
-    if (visit_.begin(ctx.cycle())) {
+    if (!goal_set_) {
+      goal_set_ = true;
       goal_ = *pose;
       goal_.translation().z() = std::max(pose->translation().z(), std::min(pose->translation().z() + rise_m_, max_height_m_));
       started_s_ = ctx.time_s();
@@ -43,7 +56,8 @@ class Retreat final : public Component {
     const bool there = rise_m_ <= 0.0 || reached(*pose, goal_, 0.003, 0.05);
     velocity_.write() = to_vector(rise_m_ > 0.0 && !there ? screw_towards(*pose, goal_, gains_) : Screw::Zero());
     if (there && ctx.time_s() - started_s_ >= wait_s_ && !done_) {
-      ctx.raise("finished", "tcp at " + millimetres(goal_.translation().z()) + ", gripper " + gripper_command_);
+      ctx.raise("finished", "tcp at " + millimetres(goal_.translation().z()) + ", gripper " + command_ +
+                                (held_at_start_ ? " (an object was held)" : ""));
       done_ = true;
     }
     status_.write() = std::string(done_ ? "done" : there ? "waiting" : "rising") + ": to " + millimetres(goal_.translation().z());
@@ -52,13 +66,18 @@ class Retreat final : public Component {
  private:
   Input<std::vector<double>>& tcp_pose_ =
       declare_input<std::vector<double>>("tcp_pose", "The tool pose [x y z qx qy qz qw] in the world", Presence::optional);
+  Input<bool>& holding_ =
+      declare_input<bool>("holding", "Both fingers press an object (sim.finger_contacts)", Presence::optional);
   Output<std::vector<double>>& velocity_ =
       declare_output<std::vector<double>>("velocity", "The tcp screw [vx vy vz wx wy wz] in the end-effector frame");
   Output<std::string>& gripper_ = declare_output<std::string>("gripper", "The gripper command");
   Output<std::string>& status_ = declare_output<std::string>("status", "rising, waiting or done, then ': ' and the goal height");
 
   double rise_m_, max_height_m_, wait_s_;
-  std::string gripper_command_;
+  std::string gripper_command_, holding_command_;
+  std::string command_ = "open";  // of this visit
+  bool held_at_start_ = false;
+  bool goal_set_ = false;
   MotionGains gains_;
   VisitTracker visit_;
   Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();

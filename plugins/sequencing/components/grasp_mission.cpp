@@ -28,7 +28,7 @@ constexpr std::array<StateDoc, kMissionStateCount> kStates{{
     {MissionState::re_position, "The target was infeasible: move to another viewpoint", Outcome::running},
     {MissionState::reopen, "Contact lost or slipped: open the gripper", Outcome::running},
     {MissionState::retreat, "Back off from the object before approaching again", Outcome::running},
-    {MissionState::safe_stop, "Zero velocity, gripper open", Outcome::running},
+    {MissionState::safe_stop, "Zero velocity; the gripper opens, or keeps holding an object it holds", Outcome::running},
     {MissionState::succeeded, "The object is lifted and held", Outcome::succeeded},
     {MissionState::failed, "The mission gave up (see the reason)", Outcome::failed},
 }};
@@ -97,6 +97,10 @@ class GraspMission final : public Sequencer {
     return machine_ ? name(machine_->state()) : initial_state();
   }
   std::string reason() const override { return machine_ ? machine_->reason() : std::string(); }
+  std::string failure_state() const override {
+    const auto state = machine_ ? machine_->failure_state() : std::nullopt;
+    return state ? std::string(name(*state)) : std::string();
+  }
 
  private:
   MissionLimits limits_;

@@ -61,6 +61,10 @@ class Sequencer : public Component {
   // Why the machine is where it is, for the run report ("'slipped' in lift_verify after 2
   // recoveries (max_retries = 2)"); may be empty while the mission runs.
   virtual std::string reason() const { return {}; }
+  // The state in which the failure was decided (the signal that left it is the cause, not the
+  // ones of the stop that followed); empty when unknown: the host then names the last signal
+  // with a detail.
+  virtual std::string failure_state() const { return {}; }
 
   // ---- description, for the host ----
   const std::vector<SequencerState>& states() const { return states_; }

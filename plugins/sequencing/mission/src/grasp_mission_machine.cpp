@@ -5,6 +5,7 @@
 // under MPL's 20 rows without writing "timeout from every state" nine times.
 // Compiled as C++17 (PLATFORM_NOTES, Boost 1.74); the header hides every Boost type.
 // Transitions: the two tables below; the reasons a mission ends are built by the actions.
+#include <optional>
 #include "agarre/sequencing/grasp_mission_machine.hpp"
 
 #include <boost/msm/back/state_machine.hpp>
@@ -43,6 +44,7 @@ struct Context {
   MissionCounters counters;
   MissionState state = MissionState::pre_position;
   std::string reason;
+  std::optional<MissionState> failure_state;  // where the event that led to the safe stop came
 };
 
 // ---- events: one type per MissionEvent ----
@@ -126,6 +128,7 @@ struct GiveUpReason {
   template <class Evt, class Fsm, class S, class T>
   void operator()(const Evt&, Fsm& fsm, S&, T&) const {
     Context& c = *fsm.ctx;
+    c.failure_state = c.state;
     c.reason = std::string("'") + name(Evt::id) + "' in " + name(c.state) + " after " + std::to_string(counter(c, R)) +
                " recover" + (counter(c, R) == 1 ? "y" : "ies") + " (" + limit_name(R) + " = " + std::to_string(limit(c, R)) + ")";
   }
@@ -134,6 +137,7 @@ struct GiveUpReason {
 struct StopReason {
   template <class Evt, class Fsm, class S, class T>
   void operator()(const Evt&, Fsm& fsm, S&, T&) const {
+    fsm.ctx->failure_state = fsm.ctx->state;
     fsm.ctx->reason = std::string("'") + name(Evt::id) + "' in " + name(fsm.ctx->state);
   }
 };
@@ -258,6 +262,7 @@ GraspMissionMachine::~GraspMissionMachine() = default;
 void GraspMissionMachine::start() {
   impl_->ctx.counters = {};
   impl_->ctx.reason.clear();
+  impl_->ctx.failure_state.reset();
   impl_->fsm.start();
 }
 
@@ -285,5 +290,6 @@ bool GraspMissionMachine::process(MissionEvent e) {
 MissionState GraspMissionMachine::state() const { return impl_->ctx.state; }
 const MissionCounters& GraspMissionMachine::counters() const { return impl_->ctx.counters; }
 const std::string& GraspMissionMachine::reason() const { return impl_->ctx.reason; }
+std::optional<MissionState> GraspMissionMachine::failure_state() const { return impl_->ctx.failure_state; }
 
 }  // namespace agarre::sequencing

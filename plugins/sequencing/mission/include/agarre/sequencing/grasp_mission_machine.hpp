@@ -5,6 +5,7 @@
 // MSM does not compile as C++20, PLATFORM_NOTES); this header is plain C++ for both.
 #pragma once
 
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -75,6 +76,9 @@ class GraspMissionMachine {
   const MissionCounters& counters() const;
   // Why the mission is in safe_stop / failed / succeeded ("" before).
   const std::string& reason() const;
+  // The state whose event led to the safe stop (timeout, fault, a recovery beyond its limit);
+  // nullopt while none has.
+  std::optional<MissionState> failure_state() const;
 
  private:
   struct Impl;
