@@ -88,7 +88,17 @@ TEST_CASE("the floating gripper grasps the scene's object from rendered images a
 }
 
 TEST_CASE("the arm grasps the scene's object from rendered images and lifts it", "[mission][sim]") {
-  check_lifted(run_mission("grasp_mission"));
+  const MissionRun run = run_mission("grasp_mission");
+  check_lifted(run);
+  // With the simulated head's exact calibration the approach converges under its 2.5 px
+  // threshold; it used to settle at 5.5 px (a B-spline set up again on every frame moved the
+  // tracked grasp points by a pixel or two, issue 24).
+  std::string converged;
+  for (const nlohmann::json& signal : run.report.value("signals", nlohmann::json::array()))
+    if (signal.value("name", "") == "converged") converged = signal.value("detail", "");
+  INFO(converged);
+  CHECK(converged.find("converged: error") != std::string::npos);
+  CHECK(converged.find("settled") == std::string::npos);
 }
 
 TEST_CASE("a safe stop during the lift keeps the object in the gripper", "[mission][sim]") {
