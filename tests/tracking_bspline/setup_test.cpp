@@ -180,3 +180,40 @@ TEST_CASE("benchmark tables 4.6 and 4.7", "[.table]") {
 }
 
 }  // namespace agarre::tracking
+
+namespace agarre::tracking {
+
+TEST_CASE("the refinement from a carried spline reaches the accuracy with few more control points", "[setup][refine]") {
+  // A lobed shape seen 8 % larger (the camera approaching): its spline, scaled onto the larger
+  // contour as the registration would, no longer fits everywhere at 1 px; refined, it does, with
+  // about as many control points as a set-up on the larger contour.
+  const vision::Contour before = contour_of(test::lobed_spline({200, 200}, 100, 5, 0.35, 20));
+  const vision::Contour after = contour_of(test::lobed_spline({200, 200}, 108, 5, 0.35, 20));
+  const SetupResult first = fit(before, 1.0);
+  REQUIRE(first.ok);
+  REQUIRE(first.accuracy_reached);
+  ClosedBSpline carried = first.spline;
+  const double scale = 1.08;
+  carried.transform(cv::Matx22d(scale, 0, 0, scale), cv::Point2d(200, 200) * (1.0 - scale));
+  SetupParams params;
+  params.accuracy_px = 1.0;
+  const SetupResult refined = refine_bspline(after, carried, params);
+  REQUIRE(refined.ok);
+  CHECK(refined.accuracy_reached);
+  CHECK(max_distance_to_spline(after.points, refined.spline, 32) == Approx(refined.accuracy_px).margin(0.1));
+  CHECK(refined.initial_control_points <= first.spline.control_point_count());
+  const SetupResult fresh = fit(after, 1.0);
+  CHECK(refined.spline.control_point_count() <= fresh.spline.control_point_count() + 8);
+}
+
+TEST_CASE("the refinement refuses a spline that runs the other way round the contour", "[setup][refine]") {
+  const vision::Contour contour = contour_of(test::lobed_spline({200, 200}, 110, 3, 0.3, 12));
+  const SetupResult set_up = fit(contour, 1.0);
+  REQUIRE(set_up.ok);
+  std::vector<cv::Point2d> reversed(set_up.spline.control_points().rbegin(), set_up.spline.control_points().rend());
+  const SetupResult refined = refine_bspline(contour, ClosedBSpline(reversed));
+  CHECK_FALSE(refined.ok);
+  CHECK_THAT(refined.reason, Catch::Contains("in order"));
+}
+
+}  // namespace agarre::tracking

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "agarre/grasp/curvature.hpp"
+#include "agarre/tracking/polyline_index.hpp"
 #include "normal_correspondence.hpp"
 
 namespace agarre::tracking {
@@ -386,21 +387,21 @@ double max_distance_to_spline(const std::vector<cv::Point2d>& points, const Clos
   return worst;
 }
 
-SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& params) {
-  SetupResult result;
-  if (const auto problem = validate(params)) {
-    result.reason = "invalid B-spline set-up parameter: " + *problem;
-    return result;
-  }
+namespace {
+
+// Why the contour or the parameters cannot be set up; empty when they can.
+std::string setup_problem(const vision::Contour& contour, const SetupParams& params) {
+  if (const auto problem = validate(params)) return "invalid B-spline set-up parameter: " + *problem;
   const int k = k_for(contour.point_count(), params.characteristic);
   const int needed = std::max(grasp::min_points_for_k(k), 4 * params.min_initial_knots);
-  if (contour.point_count() < needed) {
-    result.reason = "the contour has " + std::to_string(contour.point_count()) +
-                    " points; the B-spline set-up needs at least " + std::to_string(needed);
-    return result;
-  }
-  const Fitter fitter(contour, params);
-  std::vector<Span> spans = fitter.initial_spans(contour);
+  if (contour.point_count() < needed)
+    return "the contour has " + std::to_string(contour.point_count()) + " points; the B-spline set-up needs at least " +
+           std::to_string(needed);
+  return {};
+}
+
+// The refinement loop of §4.4.2 from `spans`, into `result`.
+void refine(const Fitter& fitter, std::vector<Span> spans, const SetupParams& params, SetupResult& result) {
   result.initial_control_points = static_cast<int>(spans.size());
   Measurement m = fitter.measure(spans);
   const auto reached = [&](const Measurement& now) {
@@ -425,6 +426,57 @@ SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& pa
   result.normal_error_px = m.normal_error_px;
   result.accuracy_reached = reached(m);
   result.ok = true;
+}
+
+}  // namespace
+
+SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& params) {
+  SetupResult result;
+  result.reason = setup_problem(contour, params);
+  if (!result.reason.empty()) return result;
+  const Fitter fitter(contour, params);
+  refine(fitter, fitter.initial_spans(contour), params, result);
+  return result;
+}
+
+SetupResult refine_bspline(const vision::Contour& contour, const ClosedBSpline& initial, const SetupParams& params) {
+  SetupResult result;
+  result.reason = setup_problem(contour, params);
+  if (!result.reason.empty()) return result;
+  if (initial.control_point_count() < ClosedBSpline::min_control_points()) {
+    result.reason = "the initial spline has fewer than 3 control points";
+    return result;
+  }
+  // Span j keeps the initial control point P_j; its knot is the contour point nearest to where
+  // the span starts. The knots must run once round the contour, in order.
+  // Spans shorter than a contour point (two knots on the same point) are dropped: the refinement
+  // splits again wherever that leaves the spline too far.
+  const PolylineIndex index(contour.points);
+  const int n = contour.point_count();
+  std::vector<Span> spans;
+  for (int j = 0; j < initial.control_point_count(); ++j) {
+    const PolylineIndex::Nearest nearest = index.nearest(initial.point(j));
+    const int from = nearest.along < 0.5 ? nearest.segment : (nearest.segment + 1) % n;
+    if (!spans.empty() && spans.back().from == from) continue;
+    spans.push_back({from, from, initial.control_points()[static_cast<std::size_t>(j)], true, {}});
+  }
+  if (spans.size() > 1 && spans.back().from == spans.front().from) spans.pop_back();
+  const int count = static_cast<int>(spans.size());
+  if (count < ClosedBSpline::min_control_points()) {
+    result.reason = "the initial spline's spans start at fewer than 3 contour points";
+    return result;
+  }
+  int turns = 0;
+  for (int j = 0; j < count; ++j) {
+    const int from = spans[j].from, to = spans[(j + 1) % count].from;
+    turns += to < from;
+    spans[j].to = to;
+  }
+  if (turns != 1) {
+    result.reason = "the initial spline's spans do not follow the contour in order";
+    return result;
+  }
+  refine(Fitter(contour, params), std::move(spans), params, result);
   return result;
 }
 

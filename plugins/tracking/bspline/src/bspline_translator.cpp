@@ -83,6 +83,8 @@ constexpr double kClearlyBetter = 0.9;
 
 // The spline is sampled this finely to measure how far the contour is from it (as the set-up).
 constexpr int kReuseCheckSamplesPerSpan = 16;
+// A tracked spline refined to more than this times its set-up's control points is set up afresh.
+constexpr double kMaxTrackedGrowth = 1.25;
 
 // Lower is better: the residual, inflated when samples found no partner.
 double fit_score(const RegistrationResult& fit) { return (fit.rms_residual_px + 0.05) / std::max(fit.inliers, 1); }
@@ -121,33 +123,44 @@ bool BSplineTranslator::fits_as_set_up(const ClosedBSpline& spline, const std::v
          max_distance_to_spline(contour, spline, kReuseCheckSamplesPerSpan) <= params_.reuse_max_error_px;
 }
 
-std::optional<ClosedBSpline> BSplineTranslator::carried_spline(const vision::ObjectDescription& object) const {
+std::optional<BSplineTranslator::Carried> BSplineTranslator::carried_spline(const vision::ObjectDescription& object) const {
   const auto newest = cache_->newest();
   if (!newest || params_.reuse_max_error_px <= 0.0) return std::nullopt;
   // Consecutive frames: centroid onto centroid, scale from the areas, no turn.
   const CachedSpline& last = *newest;
-  ClosedBSpline carried = last.spline;
+  Carried carried{last.spline, last.set_up_control_points};
   const double scale = std::sqrt(object.moments.area_px2 / std::max(last.area_px2, 1e-9));
   const Similarity initial = Similarity::about(last.centroid, scale, 0.0, object.moments.centroid - last.centroid);
-  carried.transform(initial.linear(), initial.translation);
+  carried.spline.transform(initial.linear(), initial.translation);
   const PolylineIndex contour(object.external().points);
-  const RegistrationResult fit = register_to_contour(carried, contour, params_.registration);
+  const RegistrationResult fit = register_to_contour(carried.spline, contour, params_.registration);
   if (!fit.ok || fit.rms_residual_px > params_.accept_rms_residual_px) return std::nullopt;
-  if (!fits_as_set_up(carried, object.external().points)) return std::nullopt;
+  if (fits_as_set_up(carried.spline, object.external().points)) return carried;
+  // Close, but the contour has changed somewhere (detail grows as the camera approaches): the
+  // set-up's refinement from the carried spline splits only the spans that no longer fit, until
+  // the spline has grown too far beyond its set-up.
+  SetupResult refined = refine_bspline(object.external(), carried.spline, params_.setup);
+  if (!refined.ok || !refined.accuracy_reached ||
+      refined.spline.control_point_count() > kMaxTrackedGrowth * carried.set_up_control_points)
+    return std::nullopt;
+  carried.spline = std::move(refined.spline);
   return carried;
 }
 
 std::shared_ptr<const CachedSpline> BSplineTranslator::remember(const vision::ObjectDescription& object,
-                                                                ClosedBSpline spline, bool set_up) {
+                                                                ClosedBSpline spline, int set_up_control_points) {
   vision::Contour sampled = sampled_contour(spline, params_.sampling);
+  const bool set_up = set_up_control_points == 0;
+  const int lineage = set_up ? spline.control_point_count() : set_up_control_points;
   return cache_->insert({object.external().points, object.moments.centroid, object.moments.area_px2, std::move(spline),
-                         std::move(sampled), set_up});
+                         std::move(sampled), set_up, lineage});
 }
 
 std::shared_ptr<const CachedSpline> BSplineTranslator::spline_for(const vision::ObjectDescription& object,
                                                                   std::string& reason) {
   if (auto cached = cache_->find(object.external().points)) return cached;
-  if (auto carried = carried_spline(object)) return remember(object, std::move(*carried), false);
+  if (auto carried = carried_spline(object))
+    return remember(object, std::move(carried->spline), carried->set_up_control_points);
   SetupResult setup = set_up_bspline(object.external(), params_.setup);
   if (!setup.ok) {
     reason = "no B-spline could be set up on the old contour: " + setup.reason;
@@ -161,7 +174,7 @@ std::shared_ptr<const CachedSpline> BSplineTranslator::spline_for(const vision::
     reason = why.str();
     return nullptr;
   }
-  return remember(object, std::move(setup.spline), true);
+  return remember(object, std::move(setup.spline));
 }
 
 TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& grasp,
@@ -244,7 +257,7 @@ TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& gr
   // The moved spline is the new object's, when it fits it as a set-up would: the next frame's
   // translation of this grasp finds it instead of setting up a spline again.
   if (!cache_->find(object.external().points) && fits_as_set_up(best, object.external().points))
-    remember(object, best, false);
+    remember(object, best, before->set_up_control_points);
   last_spline_ = std::move(best);
   return result;
 }

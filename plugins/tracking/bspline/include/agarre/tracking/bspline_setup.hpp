@@ -57,6 +57,14 @@ struct SetupResult {
 // Preconditions: none; a contour too short for the k-cosine or invalid parameters give ok = false.
 SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& params = {});
 
+// The refinement of §4.4.2 started from `initial` instead of the characteristic points: a spline
+// carried onto this contour from an earlier one (registered, so close to it), whose spans are
+// split only where the contour now departs from it. Each span keeps its control point, its knot
+// being the contour point nearest to where it starts (spans whose knots coincide are dropped);
+// ok = false, with a reason, when those knots do not run once round the contour in order (then
+// set up from scratch).
+SetupResult refine_bspline(const vision::Contour& contour, const ClosedBSpline& initial, const SetupParams& params = {});
+
 // Largest distance from a point of `points` to the closed polyline of `samples_per_span`
 // samples per span of the spline (px).
 double max_distance_to_spline(const std::vector<cv::Point2d>& points, const ClosedBSpline& spline,

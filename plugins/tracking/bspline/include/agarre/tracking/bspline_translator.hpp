@@ -73,12 +73,18 @@ class BSplineTranslator final : public GraspTranslator {
   // The spline of `object`'s external contour (cached, carried or set up); null with `reason`
   // set.
   std::shared_ptr<const CachedSpline> spline_for(const vision::ObjectDescription& object, std::string& reason);
-  // The newest cached spline registered on `object` when it fits as a set-up would; else nullopt.
-  std::optional<ClosedBSpline> carried_spline(const vision::ObjectDescription& object) const;
+  // The newest cached spline registered on `object` when it fits as a set-up would, or once
+  // refined where it does not (refine_bspline); else nullopt.
+  struct Carried {
+    ClosedBSpline spline;
+    int set_up_control_points = 0;  // of the set-up it descends from
+  };
+  std::optional<Carried> carried_spline(const vision::ObjectDescription& object) const;
   // Whether `spline` may stand for a set-up on `contour` (reuse_max_error_px).
   bool fits_as_set_up(const ClosedBSpline& spline, const std::vector<cv::Point2d>& contour) const;
+  // `set_up_control_points`: of the set-up it descends from; 0: it is one.
   std::shared_ptr<const CachedSpline> remember(const vision::ObjectDescription& object, ClosedBSpline spline,
-                                               bool set_up);
+                                               int set_up_control_points = 0);
 
   BSplineTranslationParams params_;
   std::shared_ptr<SplineCache> cache_;

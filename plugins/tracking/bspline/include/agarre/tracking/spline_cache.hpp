@@ -24,6 +24,9 @@ struct CachedSpline {
   ClosedBSpline spline;
   vision::Contour sampled;  // the samples that carry the RRP coordinates
   bool set_up = true;       // else tracked: registered on this contour from an earlier object's
+  // The control points of the set-up it descends from: a tracked spline refined again and again
+  // only gains control points, and is set up afresh once it has too many more.
+  int set_up_control_points = 0;
 };
 
 class SplineCache {
