@@ -1,6 +1,6 @@
 #include "stereo_loop.hpp"
 
-#include <chrono>
+#include <ctime>
 #include <stdexcept>
 
 #include "agarre/control/landmark_file.hpp"
@@ -13,10 +13,18 @@ namespace agarre::bench {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+// The CPU time of this thread, not the wall: on a shared machine a preemption would otherwise
+// land in whichever stage was running (the stages use one thread).
+struct ThreadClock {
+  using time_point = double;  // ms
+  static time_point now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+  }
+};
+using Clock = ThreadClock;
+double ms_since(Clock::time_point start) { return Clock::now() - start; }
 
 // The grasp mission's values (tasks/grasp_mission.xml, behaviors/grasp_approach.xml).
 constexpr double kMinObjectAreaPx = 400.0;

@@ -2,7 +2,8 @@
 // 3.6): primary perception of both images, grasp search on a new object or tracking of the last
 // grasp (algorithm 5.2, B-spline translation), the left grasp translated to the right object and
 // reconstructed (§5.3), the target generator (§6.4) and one control-law step (§6.5). The
-// algorithms are called directly, without the framework, so that the times are theirs.
+// algorithms are called directly, without the framework, so that the times are theirs (CPU
+// time of the thread, so that other processes on the machine do not inflate them).
 #pragma once
 
 #include <array>
@@ -28,7 +29,7 @@ inline constexpr int kLoopStages = 6;
 const char* to_string(LoopStage stage);
 
 struct FrameOutcome {
-  std::array<double, kLoopStages> stage_ms{};  // wall time of each stage
+  std::array<double, kLoopStages> stage_ms{};  // CPU time of each stage (this thread)
   double total_ms = 0.0;
   int left_contour_points = 0;   // all contours of the selected left object
   bool perceived = false;        // an object in both images
