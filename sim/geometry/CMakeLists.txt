@@ -1,7 +1,7 @@
 # The geometry of the simulated objects (thesis §1.2.1: "the extrusion of its projected
-# silhouette"): polygons with holes, triangulation, convex decomposition, extrusion, mass
-# properties, silhouette images and object files. No Bullet and no OpenGL: the physics and render
-# parts consume its results.
+# silhouette"): polygons with holes, triangulation, convex decomposition, collision pieces with a
+# piece budget and an error bound, extrusion, mass properties, silhouette images and object
+# files. No Bullet and no OpenGL: the physics and render parts consume its results.
 find_package(tinyxml2 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
@@ -12,6 +12,10 @@ agarre_add_algorithm_library(agarre_sim_geometry ALIAS sim_geometry
   src/hole_bridging.cpp
   src/triangulation.cpp
   src/convex_decomposition.cpp
+  src/outline_simplification.cpp
+  src/segment_grid.cpp
+  src/boundary_distance.cpp
+  src/collision_pieces.cpp
   src/mass_properties.cpp
   src/extrusion.cpp
   src/silhouette.cpp

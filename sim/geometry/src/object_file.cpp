@@ -2,6 +2,7 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -51,7 +52,8 @@ class ObjectFileReader {
       error(root->GetLineNum(), "the root element is <" + std::string(root->Name()) + ">, expected <object>");
       return finish();
     }
-    check_attributes(root, {"name", "description", "thickness_m", "density_kg_m3", "friction"});
+    check_attributes(root, {"name", "description", "thickness_m", "density_kg_m3", "friction", "collision_tolerance_m",
+                            "max_collision_tolerance_m", "max_collision_pieces"});
     ObjectParameters parameters;
     const char* name = root->Attribute("name");
     if (name == nullptr || *name == '\0') {
@@ -65,6 +67,24 @@ class ObjectFileReader {
     parameters.thickness_m = number(root, {"thickness_m", 0.0005, 0.5, std::nullopt});
     parameters.density_kg_m3 = number(root, {"density_kg_m3", 10.0, 25000.0, std::nullopt});
     parameters.friction = number(root, {"friction", 0.0, 2.0, 0.6});
+    // The collision pieces (docs/sim.md, "Collision pieces"): the tolerance may not exceed the
+    // maximum it is raised to.
+    const CollisionOptions defaults;
+    parameters.collision.max_tolerance_m = number(root, {"max_collision_tolerance_m", 0.0, 0.02, defaults.max_tolerance_m});
+    parameters.collision.tolerance_m = number(
+        root, {"collision_tolerance_m", 0.0, 0.02, std::min(defaults.tolerance_m, parameters.collision.max_tolerance_m)});
+    if (parameters.collision.tolerance_m > parameters.collision.max_tolerance_m) {
+      char buffer[160];
+      std::snprintf(buffer, sizeof buffer, "collision_tolerance_m=\"%g\" exceeds max_collision_tolerance_m=\"%g\"; give a larger maximum",
+                    parameters.collision.tolerance_m, parameters.collision.max_tolerance_m);
+      error(root->GetLineNum(), buffer);
+    }
+    const double max_pieces = number(root, {"max_collision_pieces", 1.0, 10000.0, static_cast<double>(defaults.max_pieces)});
+    if (max_pieces != std::floor(max_pieces)) {
+      error(root->GetLineNum(), "max_collision_pieces=\"" + std::string(root->Attribute("max_collision_pieces")) +
+                                    "\" must be a whole number in [1, 10000]");
+    }
+    parameters.collision.max_pieces = static_cast<int>(max_pieces);
 
     PolygonWithHoles shape;
     const XMLElement* outline = nullptr;

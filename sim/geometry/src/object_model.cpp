@@ -18,6 +18,7 @@ ObjectLoad make_object_model(const ObjectParameters& parameters, PolygonWithHole
   if (!(parameters.thickness_m > 0.0) || !std::isfinite(parameters.thickness_m)) fail("thickness_m must be positive");
   if (!(parameters.density_kg_m3 > 0.0) || !std::isfinite(parameters.density_kg_m3)) fail("density_kg_m3 must be positive");
   if (!(parameters.friction >= 0.0) || !std::isfinite(parameters.friction)) fail("friction must be zero or positive");
+  if (const std::string problem = check_collision_options(parameters.collision); !problem.empty()) fail(problem);
 
   shape = remove_redundant_vertices(shape);
   normalise_orientation(shape);
@@ -41,7 +42,13 @@ ObjectLoad make_object_model(const ObjectParameters& parameters, PolygonWithHole
     return load;
   }
   model.triangulation = std::move(*triangulation);
-  model.pieces = merge_into_convex_pieces(model.triangulation);
+  CollisionPieces collision = collision_pieces(model.shape, merge_into_convex_pieces(model.triangulation), parameters.collision);
+  model.pieces = std::move(collision.pieces);
+  model.collision = parameters.collision;
+  model.exact_piece_count = collision.exact_piece_count;
+  model.collision_error_m = collision.error_m;
+  model.collision_tolerance_m = collision.tolerance_m;
+  model.collision_within_budget = collision.within_budget;
   model.mesh = extrude(model.shape, model.triangulation, model.thickness_m);
   model.mass = prism_mass_properties(model.shape, model.thickness_m, model.density_kg_m3);
   const BoundingBox box = bounding_box(model.shape.outer);
