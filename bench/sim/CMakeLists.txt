@@ -21,11 +21,11 @@ endif()
 
 if(TARGET agarre::sim_physics AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics_bench.cpp)
   add_executable(agarre_bench_sim_physics physics_bench.cpp)
-  target_link_libraries(agarre_bench_sim_physics PRIVATE agarre::sim_physics benchmark::benchmark)
-  # The arm's URDF folder (sim/robots): an absolute path, only on the file that uses it
-  # (cmake/AgarrePathDefinitions.cmake).
+  target_link_libraries(agarre_bench_sim_physics PRIVATE agarre::sim_physics agarre::sim_geometry benchmark::benchmark)
+  # The arm's URDF folder (sim/robots) and the MPEG-7 silhouettes (the objects of the piece-count
+  # benchmarks): absolute paths, only on the file that uses them (cmake/AgarrePathDefinitions.cmake).
   agarre_path_definitions(agarre_bench_sim_physics SOURCES physics_bench.cpp
-    DEFINITIONS AGARRE_SIM_ROBOTS_DIR="${AGARRE_SIM_DIR}/robots")
+    DEFINITIONS AGARRE_SIM_ROBOTS_DIR="${AGARRE_SIM_DIR}/robots" AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
   agarre_set_warnings(agarre_bench_sim_physics)
 endif()
 
