@@ -81,6 +81,41 @@ TEST_CASE("a silhouette object file loads at the given size") {
   CHECK(load.model->mass.mass_kg == Approx(700 * 0.08 * 0.02 * 0.01));
 }
 
+TEST_CASE("the collision pieces' tolerance and budget are attributes of <object>") {
+  // A comb of 24 teeth 2 mm deep: over a budget of 8, its collision pieces are merged.
+  std::string outline;
+  for (int t = 0; t < 24; ++t) {
+    const double x = 0.004 * t;
+    outline += std::to_string(x) + " 0.003  " + std::to_string(x + 0.002) + " 0.003  " + std::to_string(x + 0.002) + " 0.001  " +
+               std::to_string(x + 0.004) + " 0.001  ";
+  }
+  outline += "0.096 0  0 0";
+  const std::string text = "<object name=\"comb\" thickness_m=\"0.005\" density_kg_m3=\"1000\" collision_tolerance_m=\"0.0015\"\n"
+                           "        max_collision_tolerance_m=\"0.003\" max_collision_pieces=\"8\">\n  <outline>" + outline +
+                           "</outline>\n</object>\n";
+  const ObjectLoad load = load_object_file(write_file("comb.xml", text));
+  INFO((load.errors.empty() ? std::string() : load.errors.front()));
+  REQUIRE(load.model);
+  const ObjectModel& m = *load.model;
+  CHECK(m.collision.tolerance_m == 0.0015);
+  CHECK(m.collision.max_tolerance_m == 0.003);
+  CHECK(m.collision.max_pieces == 8);
+  CHECK(m.exact_piece_count > 8);
+  CHECK(m.pieces.size() <= 8);
+  CHECK(m.collision_within_budget);
+  CHECK(m.collision_error_m > 0.0);
+  CHECK(m.collision_error_m <= m.collision_tolerance_m);
+  CHECK(m.collision_tolerance_m <= 0.003);
+  // The defaults: 0.5 mm, 2 mm, 32 pieces; a square keeps its one exact piece.
+  const ObjectLoad plain = load_object_file(write_file("plain.xml", kFloppy));
+  REQUIRE(plain.model);
+  CHECK(plain.model->collision.tolerance_m == 0.0005);
+  CHECK(plain.model->collision.max_tolerance_m == 0.002);
+  CHECK(plain.model->collision.max_pieces == 32);
+  CHECK(plain.model->collision_error_m == 0.0);
+  CHECK(plain.model->pieces.size() == plain.model->exact_piece_count);
+}
+
 TEST_CASE("bad object files give file:line sentences") {
   SECTION("not XML") { CHECK(has_error(errors_of("<object name=\"a\"\n <outline>"), "not well-formed XML")); }
   SECTION("a missing file") {
@@ -108,6 +143,25 @@ TEST_CASE("bad object files give file:line sentences") {
     CHECK(has_error(errors, ":1: thickness_m=\"2\" must be a number in [0.0005, 0.5]"));
     CHECK(has_error(errors, "density_kg_m3=\"heavy\""));
     CHECK(has_error(errors, "friction=\"-1\""));
+  }
+  SECTION("collision attributes out of range, inconsistent or not whole") {
+    const auto range = errors_of(
+        "<object name=\"a\" thickness_m=\"0.01\" density_kg_m3=\"1000\"\n  collision_tolerance_m=\"-0.001\" max_collision_tolerance_m=\"0.5\">\n"
+        "  <outline>0 0 0.1 0 0 0.1</outline>\n</object>");
+    CHECK(has_error(range, ":1: collision_tolerance_m=\"-0.001\" must be a number in [0, 0.02]"));
+    CHECK(has_error(range, ":1: max_collision_tolerance_m=\"0.5\" must be a number in [0, 0.02]"));
+    CHECK(has_error(errors_of("<object name=\"a\" thickness_m=\"0.01\" density_kg_m3=\"1000\" collision_tolerance_m=\"0.003\">\n"
+                              "  <outline>0 0 0.1 0 0 0.1</outline>\n</object>"),
+                    ":1: collision_tolerance_m=\"0.003\" exceeds max_collision_tolerance_m=\"0.002\"; give a larger maximum"));
+    CHECK(has_error(errors_of("<object name=\"a\" thickness_m=\"0.01\" density_kg_m3=\"1000\" max_collision_pieces=\"2.5\">\n"
+                              "  <outline>0 0 0.1 0 0 0.1</outline>\n</object>"),
+                    ":1: max_collision_pieces=\"2.5\" must be a whole number in [1, 10000]"));
+    CHECK(has_error(errors_of("<object name=\"a\" thickness_m=\"0.01\" density_kg_m3=\"1000\" max_collision_pieces=\"0\">\n"
+                              "  <outline>0 0 0.1 0 0 0.1</outline>\n</object>"),
+                    ":1: max_collision_pieces=\"0\" must be a number in [1, 10000]"));
+    CHECK(has_error(errors_of("<object name=\"a\" thickness_m=\"0.01\" density_kg_m3=\"1000\" max_colision_pieces=\"8\">\n"
+                              "  <outline>0 0 0.1 0 0 0.1</outline>\n</object>"),
+                    ":1: unknown attribute max_colision_pieces on <object>"));
   }
   SECTION("a missing required attribute") {
     CHECK(has_error(errors_of("<object name=\"a\" density_kg_m3=\"1000\"><outline>0 0 1 0 0 1</outline></object>"),
