@@ -42,7 +42,7 @@ void draw_object(cv::Mat& sheet, const ObjectModel& object, cv::Rect cell, const
   const Eigen::Vector2d middle = (box.min + box.max) / 2.0;
   const cv::Point2d centre(cell.x + layout.cell_px / 2.0 - middle.x() * px_per_m,
                            cell.y + layout.cell_px / 2.0 + middle.y() * px_per_m);
-  // The shape: filled outline, holes cut out (fillPoly's even-odd rule), then the convex pieces.
+  // The shape: filled outline, holes cut out (fillPoly's even-odd rule), then the collision pieces.
   std::vector<std::vector<cv::Point>> rings{to_pixels(object.shape.outer, centre, px_per_m)};
   for (const Ring& hole : object.shape.holes) rings.push_back(to_pixels(hole, centre, px_per_m));
   cv::fillPoly(sheet, rings, cv::Scalar(150, 190, 225), cv::LINE_AA);
@@ -63,7 +63,7 @@ void draw_object(cv::Mat& sheet, const ObjectModel& object, cv::Rect cell, const
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Draws the simulation's object library to a PNG (name, size, mass, convex pieces)"};
+  CLI::App app{"Draws the simulation's object library to a PNG (name, size, mass, collision pieces)"};
   std::string objects_dir = AGARRE_SIM_OBJECTS_DIR;
   std::string output = "sim_objects.png";
   Layout layout;
@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
   const int cell_h = layout.cell_px + layout.caption_px;
   cv::Mat sheet(layout.header_px + rows * cell_h, layout.columns * layout.cell_px, CV_8UC3, cv::Scalar(255, 255, 255));
   char header[200];
-  std::snprintf(header, sizeof header, "agarre sim object library: %d objects, each cell %.0f x %.0f cm (+: centre of mass, light lines: convex pieces)",
+  std::snprintf(header, sizeof header, "agarre sim object library: %d objects, each cell %.0f x %.0f cm (+: centre of mass, light lines: collision pieces)",
                 count, layout.cell_m * 100, layout.cell_m * 100);
   cv::putText(sheet, header, {8, 26}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
   for (int i = 0; i < count; ++i) {

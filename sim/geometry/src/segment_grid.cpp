@@ -32,9 +32,9 @@ SegmentGrid::SegmentGrid(std::vector<Segment> segments, const std::vector<Eigen:
     cells_.assign(1, {});
     return;
   }
-  // About two segments' worth of length per cell, and at most ~4 million cells.
+  // About two segments' worth of length per cell, and at most ~250,000 cells.
   const Eigen::Vector2d size = (hi - lo).cwiseMax(1e-9);
-  cell_m_ = std::max({2.0 * length / static_cast<double>(segments_.size()), std::sqrt(size.x() * size.y() / 4e6), 1e-9});
+  cell_m_ = std::max({2.0 * length / static_cast<double>(segments_.size()), std::sqrt(size.x() * size.y() / 2.5e5), 1e-9});
   nx_ = static_cast<long>(std::floor(size.x() / cell_m_)) + 1;
   ny_ = static_cast<long>(std::floor(size.y() / cell_m_)) + 1;
   origin_ = lo;

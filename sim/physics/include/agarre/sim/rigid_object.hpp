@@ -16,7 +16,7 @@ namespace agarre::sim {
 // z = thickness (the sim/geometry ObjectModel convention). Pose = world_T_object.
 struct RigidObjectSpec {
   std::string name;
-  std::vector<ConvexPiece> pieces;  // counter-clockwise, metres, object frame
+  std::vector<ConvexPiece> pieces;  // counter-clockwise, metres, object frame; they may overlap (collision pieces)
   double thickness_m = 0.01;
   double mass_kg = 0.05;
   Eigen::Vector3d centre_of_mass_m = Eigen::Vector3d::Zero();     // object frame
