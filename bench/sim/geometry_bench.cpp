@@ -1,12 +1,13 @@
 // Benchmarks of the object geometry (sim/geometry, thesis §1.2.1): the convex decomposition and
-// the mesh of the whole object library, the full library load (XML, silhouette tracing,
-// decomposition, mesh, mass), and the tracing of one silhouette image.
+// the mesh of the whole object library, its collision pieces, the full library load (XML,
+// silhouette tracing, decomposition, mesh, mass), and the tracing of one silhouette image.
 // Build: an executable of this file linked with agarre::sim_geometry and benchmark::benchmark_main,
 // with AGARRE_SIM_OBJECTS_DIR defined as the sim/objects folder (bench/sim/CMakeLists.txt).
 #include <benchmark/benchmark.h>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "agarre/sim/collision_pieces.hpp"
 #include "agarre/sim/convex_decomposition.hpp"
 #include "agarre/sim/extrusion.hpp"
 #include "agarre/sim/object_file.hpp"
@@ -45,7 +46,27 @@ void BM_DecomposeAndMeshLibrary(benchmark::State& state) {
 }
 BENCHMARK(BM_DecomposeAndMeshLibrary)->Unit(benchmark::kMillisecond);
 
-// Everything from the files: XML, image reading and tracing, validation, decomposition, mesh, mass.
+// The collision pieces (issue 24) of every library shape at the defaults (0.5-2 mm, 32 pieces):
+// the five objects over 32 exact pieces are approximated, the others keep theirs.
+void BM_CollisionPiecesLibrary(benchmark::State& state) {
+  const ObjectLibrary& objects = library();
+  if (objects.objects.empty()) {
+    state.SkipWithError("no object library");
+    return;
+  }
+  std::vector<std::vector<ConvexPiece>> exact;
+  for (const ObjectModel& object : objects.objects) exact.push_back(merge_into_convex_pieces(object.triangulation));
+  std::size_t pieces = 0;
+  for (auto _ : state) {
+    pieces = 0;
+    for (std::size_t i = 0; i < exact.size(); ++i) pieces += collision_pieces(objects.objects[i].shape, exact[i]).pieces.size();
+  }
+  state.counters["pieces"] = static_cast<double>(pieces);
+}
+BENCHMARK(BM_CollisionPiecesLibrary)->Unit(benchmark::kMillisecond);
+
+// Everything from the files: XML, image reading and tracing, validation, decomposition, collision
+// pieces, mesh, mass.
 void BM_LoadLibrary(benchmark::State& state) {
   for (auto _ : state) {
     const ObjectLibrary loaded = load_object_library(AGARRE_SIM_OBJECTS_DIR);

@@ -229,10 +229,12 @@ struct Attempt {
   double error_m = 0.0;
 };
 
-// One tolerance: simplify, decompose, merge, measure; the merges redone more strictly while the
-// measured error is over the tolerance.
+// One tolerance: simplify, decompose, merge, measure; while the measured error is over the
+// tolerance, the hulls where it is are split and their pieces kept out of the merging.
+// With `last` false, gives up as soon as the budget is out of reach (the first pass merges the
+// most; repairs only add pieces), leaving the fewest pieces to a larger tolerance.
 std::optional<Attempt> attempt(const PolygonWithHoles& shape, const std::vector<ConvexPiece>& exact_pieces,
-                               const TrueBoundary& truth, double tolerance_m, std::size_t budget) {
+                               const TrueBoundary& truth, double tolerance_m, std::size_t budget, bool last) {
   const PolygonWithHoles simplified = simplify_for_collision(shape, tolerance_m / 2.0);
   std::vector<ConvexPiece> base = exact_pieces;
   if (const std::optional<Triangulation> triangulation = triangulate(simplified)) {
@@ -246,6 +248,7 @@ std::optional<Attempt> attempt(const PolygonWithHoles& shape, const std::vector<
   constexpr int kRepairs = 12;
   for (int repair = 0; repair < kRepairs; ++repair) {
     Merged merged = merge_within(base, frozen, truth, tolerance_m, tolerance_m / 4.0, budget);
+    if (!last && merged.pieces.size() > budget) return std::nullopt;
     std::vector<Eigen::Vector2d> far;
     const double error = boundary_distance(shape, merged.pieces, spacing_m, tolerance_m, &far).hausdorff_m;
     if (error <= tolerance_m) return Attempt{std::move(merged.pieces), error};
@@ -295,7 +298,8 @@ CollisionPieces collision_pieces(const PolygonWithHoles& shape, const std::vecto
   const TrueBoundary truth(shape);
   double tolerance = options.tolerance_m;
   while (true) {
-    if (std::optional<Attempt> found = attempt(shape, exact_pieces, truth, tolerance, budget)) {
+    const bool last = tolerance >= options.max_tolerance_m;
+    if (std::optional<Attempt> found = attempt(shape, exact_pieces, truth, tolerance, budget, last)) {
       if (found->pieces.size() < result.pieces.size()) {
         result.pieces = std::move(found->pieces);
         result.error_m = found->error_m;

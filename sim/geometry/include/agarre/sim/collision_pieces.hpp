@@ -44,8 +44,9 @@ struct CollisionPieces {
 //  3. the Hausdorff distance of the result's boundary to the true one is measured; where it is
 //     over ε, the hulls there are split into their pieces again, which are then kept out of the
 //     merging, and 2-3 are repeated (up to 12 times; then the unmerged pieces of step 1).
-// The first ε that meets the budget wins; if none does, the fewest pieces found, with
-// within_budget false.
+// The first ε that meets the budget wins (a smaller ε stops as soon as its first merging pass is
+// over the budget); if none does, the fewest pieces found, in practice those at
+// max_tolerance_m, with within_budget false.
 CollisionPieces collision_pieces(const PolygonWithHoles& shape, const std::vector<ConvexPiece>& exact_pieces,
                                  const CollisionOptions& options = {});
 
