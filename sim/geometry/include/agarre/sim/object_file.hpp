@@ -7,7 +7,9 @@
 // or, instead of outline and holes,
 //     <silhouette file="silhouettes/Bone-1.png" width_m="0.10" simplify_px="1.0" min_hole_px="20"/>
 // (width_m: the longest side of the bounding box; or metres_per_pixel). Paths are relative to
-// the object file.
+// the object file. Optional on <object>: collision_tolerance_m (0.0005), max_collision_tolerance_m
+// (0.002) and max_collision_pieces (32), the collision pieces' error and budget
+// (collision_pieces.hpp).
 #pragma once
 
 #include <filesystem>
