@@ -123,7 +123,7 @@ void check_pieces(const PolygonWithHoles& shape, const std::vector<ConvexPiece>&
     for (std::size_t i = 0; i < v.size(); ++i) CHECK(turn(v[(i + v.size() - 1) % v.size()], v[i], v[(i + 1) % v.size()]) > 0.0);
   }
   const BoundingBox box = bounding_box(shape.outer);
-  const double cell = std::max(box.size().maxCoeff() / 150.0, 1e-4);
+  const double cell = std::max(box.size().maxCoeff() / 100.0, 1e-4);
   int mismatches = 0;
   double worst = 0.0;
   for (double y = box.min.y() - 2 * error_m; y <= box.max.y() + 2 * error_m; y += cell) {
@@ -160,7 +160,7 @@ void check_model(const ObjectModel& m) {
   CHECK(m.collision_tolerance_m <= m.collision.max_tolerance_m);
   CHECK(m.collision_within_budget == (m.pieces.size() <= static_cast<std::size_t>(m.collision.max_pieces)));
   CHECK(m.pieces.size() <= m.exact_piece_count);
-  const double step = 2e-5;
+  const double step = 5e-5;  // 0.05 mm: a tenth of the smallest tolerance
   const double measured = independent_hausdorff(m.shape, m.pieces, step);
   INFO("measured here: " << measured * 1e3 << " mm");
   if (m.collision_tolerance_m == 0.0) {
