@@ -314,24 +314,23 @@ TEST_CASE("MPEG-7 silhouettes with thin parts: the error bound and the budget ho
     WARN("MPEG-7 silhouettes not found in " << dir << ": test skipped");
     return;
   }
-  // Every octopus (thin arms), and beetles, horses, birds, lizards and devices of 130-470
-  // exact pieces at the campaign's size (10 cm).
+  // Every octopus (thin arms), and beetles, horses, a bird, a lizard, a device, a dog, a fork and
+  // a camel of 58-471 exact pieces at the campaign's size (10 cm); the set has no deer class.
   std::vector<std::string> images;
   for (int i = 1; i <= 20; ++i) images.push_back("octopus-" + std::to_string(i) + ".png");
   for (const char* name : {"beetle-1.png", "beetle-9.png", "beetle-17.png", "horse-2.png", "horse-14.png", "bird-8.png",
-                           "lizzard-19.png", "device2-13.png", "dog-1.png", "fork-1.png", "camel-1.png", "deer-1.png"}) {
+                           "lizzard-19.png", "device2-13.png", "dog-1.png", "fork-1.png", "camel-1.png"}) {
     images.push_back(name);
   }
   int checked = 0;
   for (const std::string& image : images) {
-    if (!fs::exists(dir / image)) continue;  // (there is no deer class in this set)
     const ObjectModel m = silhouette_model(dir / image);
     CHECK(m.collision_within_budget);
     CHECK(m.pieces.size() <= 32);
     check_model(m);
     ++checked;
   }
-  CHECK(checked >= 30);
+  CHECK(checked == 31);
 }
 
 TEST_CASE("MPEG-7 silhouettes over the budget at the largest tolerance say so, and stay within it") {
