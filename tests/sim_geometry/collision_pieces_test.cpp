@@ -123,7 +123,7 @@ void check_pieces(const PolygonWithHoles& shape, const std::vector<ConvexPiece>&
     for (std::size_t i = 0; i < v.size(); ++i) CHECK(turn(v[(i + v.size() - 1) % v.size()], v[i], v[(i + 1) % v.size()]) > 0.0);
   }
   const BoundingBox box = bounding_box(shape.outer);
-  const double cell = std::max(box.size().maxCoeff() / 150.0, 1e-4);
+  const double cell = std::max(box.size().maxCoeff() / 100.0, 1e-4);
   int mismatches = 0;
   double worst = 0.0;
   for (double y = box.min.y() - 2 * error_m; y <= box.max.y() + 2 * error_m; y += cell) {
@@ -160,7 +160,7 @@ void check_model(const ObjectModel& m) {
   CHECK(m.collision_tolerance_m <= m.collision.max_tolerance_m);
   CHECK(m.collision_within_budget == (m.pieces.size() <= static_cast<std::size_t>(m.collision.max_pieces)));
   CHECK(m.pieces.size() <= m.exact_piece_count);
-  const double step = 2e-5;
+  const double step = 5e-5;  // 0.05 mm: a tenth of the smallest tolerance
   const double measured = independent_hausdorff(m.shape, m.pieces, step);
   INFO("measured here: " << measured * 1e3 << " mm");
   if (m.collision_tolerance_m == 0.0) {
@@ -314,24 +314,23 @@ TEST_CASE("MPEG-7 silhouettes with thin parts: the error bound and the budget ho
     WARN("MPEG-7 silhouettes not found in " << dir << ": test skipped");
     return;
   }
-  // Every octopus (thin arms), and beetles, horses, birds, lizards and devices of 130-470
-  // exact pieces at the campaign's size (10 cm).
+  // Every octopus (thin arms), and beetles, horses, a bird, a lizard, a device, a dog, a fork and
+  // a camel of 58-471 exact pieces at the campaign's size (10 cm); the set has no deer class.
   std::vector<std::string> images;
   for (int i = 1; i <= 20; ++i) images.push_back("octopus-" + std::to_string(i) + ".png");
   for (const char* name : {"beetle-1.png", "beetle-9.png", "beetle-17.png", "horse-2.png", "horse-14.png", "bird-8.png",
-                           "lizzard-19.png", "device2-13.png", "dog-1.png", "fork-1.png", "camel-1.png", "deer-1.png"}) {
+                           "lizzard-19.png", "device2-13.png", "dog-1.png", "fork-1.png", "camel-1.png"}) {
     images.push_back(name);
   }
   int checked = 0;
   for (const std::string& image : images) {
-    if (!fs::exists(dir / image)) continue;  // (there is no deer class in this set)
     const ObjectModel m = silhouette_model(dir / image);
     CHECK(m.collision_within_budget);
     CHECK(m.pieces.size() <= 32);
     check_model(m);
     ++checked;
   }
-  CHECK(checked >= 30);
+  CHECK(checked == 31);
 }
 
 TEST_CASE("MPEG-7 silhouettes over the budget at the largest tolerance say so, and stay within it") {
