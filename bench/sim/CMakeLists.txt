@@ -21,7 +21,7 @@ endif()
 
 if(TARGET agarre::sim_physics AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics_bench.cpp)
   add_executable(agarre_bench_sim_physics physics_bench.cpp)
-  target_link_libraries(agarre_bench_sim_physics PRIVATE agarre::sim_physics agarre::sim_geometry benchmark::benchmark)
+  target_link_libraries(agarre_bench_sim_physics PRIVATE agarre::sim_physics agarre::sim_geometry agarre::sim_world benchmark::benchmark)
   # The arm's URDF folder (sim/robots) and the MPEG-7 silhouettes (the objects of the piece-count
   # benchmarks): absolute paths, only on the file that uses them (cmake/AgarrePathDefinitions.cmake).
   agarre_path_definitions(agarre_bench_sim_physics SOURCES physics_bench.cpp

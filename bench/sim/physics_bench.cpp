@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "agarre/sim/object_body.hpp"
 #include "agarre/sim/object_model.hpp"
 #include "agarre/sim/physics_world.hpp"
 #include "agarre/sim/silhouette.hpp"
@@ -87,14 +88,11 @@ std::optional<ObjectModel> silhouette_object(const std::string& image, int max_p
   return load.model;
 }
 
+// The body as the scene would make it, with Bullet's default friction of the box beside it (0.8)
+// rather than the object's, so that only the pieces differ between the rows.
 RigidObjectSpec spec_of(const ObjectModel& model) {
-  RigidObjectSpec spec;
-  spec.name = model.name;
-  spec.pieces = model.pieces;
-  spec.thickness_m = model.thickness_m;
-  spec.mass_kg = model.mass.mass_kg;
-  spec.centre_of_mass_m = model.mass.centre_of_mass_m;
-  spec.inertia_about_com_kg_m2 = model.mass.inertia_kg_m2;
+  RigidObjectSpec spec = body_of(model);
+  spec.friction = RigidObjectSpec{}.friction;
   return spec;
 }
 

@@ -3,6 +3,7 @@
 agarre_add_algorithm_library(agarre_sim_world ALIAS sim_world
   SOURCES
   src/sim_world.cpp
+  src/object_body.cpp
   src/primitive_meshes.cpp
   PUBLIC agarre::sim_scene agarre::sim_physics agarre::sim_render agarre::sim_geometry agarre::vision_camera
          opencv_core

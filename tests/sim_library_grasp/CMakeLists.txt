@@ -7,7 +7,7 @@ if(TARGET agarre::grasp_search AND TARGET agarre::sim_geometry)
     ${PROJECT_SOURCE_DIR}/tests/sim_physics/physics_fixture.cpp)
   target_include_directories(agarre_sim_library_grasp_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/sim_physics)
   target_link_libraries(agarre_sim_library_grasp_tests PRIVATE agarre_catch_main
-    agarre::sim_physics agarre::sim_geometry agarre::grasp_search agarre::vision_perception Catch2::Catch2)
+    agarre::sim_physics agarre::sim_geometry agarre::sim_world agarre::grasp_search agarre::vision_perception Catch2::Catch2)
   # The simulation's source folder (the object library) and the arm's URDF folder (sim/robots),
   # absolute paths: each only on the file that uses it (cmake/AgarrePathDefinitions.cmake).
   agarre_path_definitions(agarre_sim_library_grasp_tests SOURCES library_thesis_grasp_test.cpp

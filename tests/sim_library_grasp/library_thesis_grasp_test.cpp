@@ -9,6 +9,7 @@
 #include <set>
 
 #include "agarre/grasp/grasp_search.hpp"
+#include "agarre/sim/object_body.hpp"
 #include "agarre/sim/object_file.hpp"
 #include "agarre/vision/object_extractor.hpp"
 #include "physics_fixture.hpp"
@@ -100,14 +101,7 @@ TEST_CASE("every library object that fits the gripper is held at the thesis's gr
     }
     ++fitted;
     auto world = test::make_world(RobotMode::floating_gripper, RobotSpec::tool_down(Eigen::Vector3d(0.5, 0.05, 0.12)));
-    RigidObjectSpec spec;
-    spec.name = model.name;
-    spec.pieces = model.pieces;
-    spec.thickness_m = model.thickness_m;
-    spec.mass_kg = model.mass.mass_kg;
-    spec.centre_of_mass_m = model.mass.centre_of_mass_m;
-    spec.inertia_about_com_kg_m2 = model.mass.inertia_kg_m2;
-    spec.friction = model.friction;
+    RigidObjectSpec spec = body_of(model);
     spec.pose = Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.05, 0.0));
     GraspTarget target;
     target.object = test::add_settled(*world, spec);

@@ -4,6 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include "agarre/control/calibration_choice.hpp"
+#include "agarre/sim/object_body.hpp"
 #include "agarre/sim/object_file.hpp"
 #include "agarre/sim/physics_world.hpp"
 #include "agarre/sim/scene_renderer.hpp"
@@ -77,12 +78,9 @@ struct SimWorld::Impl {
         return where + ": error: the object file cannot be used: " + why;
       }
       const ObjectModel& model = *load.model;
-      RigidObjectSpec spec;
-      spec.name = o.name.empty() ? model.name : o.name;
-      spec.pieces = model.pieces;
-      spec.thickness_m = model.thickness_m;
+      RigidObjectSpec spec = body_of(model);
+      if (!o.name.empty()) spec.name = o.name;
       spec.mass_kg = o.mass_kg.value_or(model.mass.mass_kg);
-      spec.centre_of_mass_m = model.mass.centre_of_mass_m;
       spec.inertia_about_com_kg_m2 = model.mass.inertia_kg_m2 * (spec.mass_kg / model.mass.mass_kg);
       spec.friction = o.friction.value_or(model.friction) * scene.friction_scale;
       spec.pose = planar_pose({o.xy_m.x(), o.xy_m.y(), 0.0}, o.yaw_rad);
