@@ -48,6 +48,8 @@
   <connect from="contacts.holding" to="mission.holding"/>
   <connect from="contacts.table_contact" to="mission.table_contact"/>
   <connect from="contacts.touched" to="mission.touched"/>
+  <connect from="contacts.left_force_n" to="mission.left_force_n"/>
+  <connect from="contacts.right_force_n" to="mission.right_force_n"/>
   <connect from="gripper.width_m" to="mission.width_m" delay="1"/>
   <connect from="mission.velocity" to="arm.velocity"/>
   <connect from="mission.gripper" to="gripper.command"/>
@@ -57,7 +59,7 @@
     <param name="max_retries" value="2"/>
     <state name="pre_position" behaviors="mission/pre left_perception right_perception" timeout_s="40"/>
     <state name="grasp_approach" behaviors="mission/approach left_perception right_perception" timeout_s="40"/>
-    <state name="final_close" behaviors="mission/close" timeout_s="25"/>
+    <state name="final_close" behaviors="mission/close" timeout_s="40"/>
     <state name="lift_verify" behaviors="mission/lift" timeout_s="15"/>
     <state name="re_acquire" behaviors="mission/backoff" timeout_s="10"/>
     <state name="re_position" behaviors="mission/backoff" timeout_s="10"/>

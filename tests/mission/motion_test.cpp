@@ -1,5 +1,5 @@
 // Tests of the mission's motion library (plugins/mission/motion): tool motions by screws, the
-// final-close grasp plan, the workspace guard.
+// final-close grasp plan, the workspace guard (the final close's descent: final_close_test.cpp).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -61,6 +61,7 @@ TEST_CASE("screw_towards brings the tool to the goal, turning included, within i
 TEST_CASE("the grasp plan centres the tool on the grasp, along the grasp line, above the table") {
   GraspPlanParams params;
   params.opening_margin_m = 0.005;
+  params.lateral_error_m = 0.0;
   // A 40 mm grasp at 30 degrees, on a 10 mm thick object.
   const Eigen::Vector3d a(0.40, 0.00, 0.010), b = a + 0.04 * Eigen::Vector3d(std::cos(0.5236), std::sin(0.5236), 0.0);
   const GraspPlan plan = plan_grasp(a, b, 0.0, params);
@@ -87,6 +88,19 @@ TEST_CASE("the grasp plan turns the least of the two opposite yaws") {
   CHECK(below.at_grasp.translation().z() == Approx(0.0025));
   CHECK(below.above.translation().z() > 0.03);
   CHECK(std::abs(tool_yaw(turned.at_grasp)) == Approx(std::numbers::pi));
+}
+
+TEST_CASE("the grasp plan opens for the lateral error beyond the margins, up to the gripper's largest opening") {
+  // Issue 24: a 20 mm grasp was opened to 28 mm (4 mm each side) and a finger landed on the object.
+  const Eigen::Vector3d a(0.44, 0.0, 0.015), b(0.46, 0.0, 0.015);
+  GraspPlanParams params;  // margin 4 mm, lateral error 3 mm by default
+  CHECK(params.lateral_error_m == Approx(0.003));
+  CHECK(plan_grasp(a, b, 0.0, params).opening_m == Approx(0.034));
+  // Near the gripper's limit the lateral error is given up first, not the grasp.
+  const GraspPlan wide = plan_grasp({0.40, 0, 0.01}, {0.488, 0, 0.01}, 0.0, params);
+  REQUIRE(wide.ok());
+  CHECK(wide.opening_m == Approx(0.10));
+  CHECK_FALSE(plan_grasp({0.40, 0, 0.01}, {0.493, 0, 0.01}, 0.0, params).ok());  // 93 + 2 x 4 mm > 100 mm
 }
 
 TEST_CASE("the grasp plan refuses what the gripper cannot do, saying why") {

@@ -26,13 +26,14 @@ GraspPlan plan_grasp(const Eigen::Vector3d& p1_world, const Eigen::Vector3d& p2_
     plan.error = "the two grasp points coincide";
     return plan;
   }
-  plan.opening_m = plan.grasp_width_m + 2.0 * params.opening_margin_m;
-  if (plan.opening_m > params.max_opening_m) {
+  const double required = plan.grasp_width_m + 2.0 * params.opening_margin_m;
+  if (required > params.max_opening_m) {
     plan.error = "the grasp is " + std::to_string(plan.grasp_width_m * 1e3) + " mm wide: with the margins it needs " +
-                 std::to_string(plan.opening_m * 1e3) + " mm, more than the gripper's " +
+                 std::to_string(required * 1e3) + " mm, more than the gripper's " +
                  std::to_string(params.max_opening_m * 1e3) + " mm";
     return plan;
   }
+  plan.opening_m = std::min(required + 2.0 * std::max(params.lateral_error_m, 0.0), params.max_opening_m);
   plan.top_z_m = 0.5 * (p1_world.z() + p2_world.z());
   const double thickness = plan.top_z_m - params.table_z_m;
   if (thickness < kLowestBelievableTop_m) {
