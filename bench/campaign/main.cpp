@@ -38,7 +38,7 @@ struct Options {
   int variants = 1;
   std::string perturb = "all";
   std::string methods = "thesis,naive,antipodal";
-  std::string robot = "floating";
+  std::string robot = "arm";  // issue 24: the arm by default, the floating gripper beside it
   std::string task_thesis;
   std::string task_baseline;
   std::string agarre;
@@ -112,11 +112,13 @@ int main(int argc, char** argv) {
   app.add_option("--variants", o.variants, "Perturbation draws per pose")->check(CLI::Range(1, 1000))->capture_default_str();
   app.add_option("--perturb", o.perturb, "all, none or a list of calibration,lighting,pose,friction,distractors")->capture_default_str();
   app.add_option("--methods", o.methods, "Comma-separated: thesis, naive, antipodal")->capture_default_str();
-  app.add_option("--robot", o.robot, "floating or arm (the baselines have a floating task only)")
+  app.add_option("--robot", o.robot,
+                 "arm or floating: the robot of every mission's scene (every method; the tasks differ only in their own scene)")
       ->check(CLI::IsMember({"floating", "arm"}))
       ->capture_default_str();
-  app.add_option("--task", o.task_thesis, "Task of the thesis method (default: tasks/grasp_mission_floating.xml, or grasp_mission.xml with the arm)");
-  app.add_option("--baseline-task", o.task_baseline, "Task of the baselines (default: tasks/grasp_mission_baseline_floating.xml)");
+  app.add_option("--task", o.task_thesis, "Task of the thesis method (default: tasks/grasp_mission.xml, or grasp_mission_floating.xml floating)");
+  app.add_option("--baseline-task", o.task_baseline,
+                 "Task of the baselines (default: tasks/grasp_mission_baseline_floating.xml, with the mission's scene: the arm too)");
   app.add_option("--agarre", o.agarre, "The agarre executable (default: the one beside this program)");
   app.add_option("--plugin-path", o.plugin_paths, "Extra plugin folder for agarre (repeatable)");
   app.add_option("--out", o.out, "Output folder")->capture_default_str();

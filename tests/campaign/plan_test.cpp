@@ -120,7 +120,11 @@ TEST_CASE("a scene carries the placement, the friction and the chosen variation 
   CHECK(other.find("<object file=\"/silhouettes/toy_fish.xml\"") != std::string::npos);
   CHECK(other.find("<distractor file=\"/lib/disk_40.xml\"/>") != std::string::npos);
   CHECK(other.find("/silhouettes/disk_40") == std::string::npos);
-  CHECK(all.find("mode=\"floating\"") != std::string::npos);
+  // The arm by default (issue 24), the floating gripper on request, each from its own start.
+  CHECK(all.find("<robot mode=\"arm\" start_tcp_m=\"0.45 0 0.35\"/>") != std::string::npos);
+  SceneSetup floating = setup;
+  floating.robot_mode = "floating";
+  CHECK(scene_xml(m, spec.perturbations, floating).find("<robot mode=\"floating\" start_tcp_m=\"0.45 0 0.30\"/>") != std::string::npos);
   // The renderer keeps the true head: the scene names no calibration.
   CHECK(all.find("calibration=") == std::string::npos);
   Perturbations none;

@@ -12,7 +12,7 @@
 namespace agarre::campaign {
 
 struct SceneSetup {
-  std::string robot_mode = "floating";        // floating or arm
+  std::string robot_mode = "arm";             // arm or floating (agarre-campaign --robot)
   std::string objects_dir;                    // absolute folder of the object files
   std::string distractors_dir;                // absolute folder of the distractors' files; empty: objects_dir
   std::vector<std::string> distractors{"disk_40", "washer_40", "hex_nut"};
