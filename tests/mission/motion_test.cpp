@@ -148,3 +148,24 @@ TEST_CASE("the workspace guard removes only the motion that leaves the box or pu
   CHECK(g.command(2) == Approx(0.0).margin(1e-15));
   CHECK_THAT(g.reason, Catch::Contains("table"));
 }
+
+TEST_CASE("the workspace guard stops pushing down while a finger presses harder than the bound") {
+  // Issue 24: a finger landed on the object and the arm went on pushing down at 280 N.
+  Workspace box;
+  box.max_finger_force_n = 30.0;
+  Screw down;
+  down << 0.002, 0.0, 0.01, 0.0, 0.0, 0.1;  // e +z is world -z (the tool points down)
+  const Eigen::Isometry3d pose = tool_down({0.45, 0.0, 0.015}, 0.0);
+  GuardResult g = guard_workspace(down, pose, box, false, 0.0, 280.0);
+  CHECK(g.clipped);
+  CHECK(g.command(2) == Approx(0.0).margin(1e-15));
+  CHECK(g.command(0) == Approx(0.002));  // sideways and turning are kept
+  CHECK(g.command(5) == Approx(0.1));
+  CHECK_THAT(g.reason, Catch::Contains("a finger presses 280") && Catch::Contains("more than 30"));
+  Screw up = down;
+  up(2) = -0.01;
+  CHECK_FALSE(guard_workspace(up, pose, box, false, 0.0, 280.0).clipped);  // backing off is allowed
+  CHECK_FALSE(guard_workspace(down, pose, box, false, 0.0, 30.0).clipped);
+  box.max_finger_force_n = 0.0;  // no bound
+  CHECK_FALSE(guard_workspace(down, pose, box, false, 0.0, 280.0).clipped);
+}

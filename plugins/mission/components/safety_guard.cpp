@@ -1,15 +1,21 @@
 // mission.safety_guard: the safety behavior that runs concurrently with all the others (issue 8,
 // thesis §7.3): the last filter before the arm. It bounds the speed and the acceleration of the
 // command (control::limit_twist), removes the part of it that would take the tcp out of the
-// workspace box or push a finger into the table (mission::guard_workspace), and stops the arm
-// when the object leaves the view during the approach (the control law's `features_lost`).
+// workspace box, push a finger into the table or push down while a finger presses harder than
+// max_finger_force_n (mission::guard_workspace; issue 24: a finger on the object was pressed at up
+// to 390 N), and stops the arm when the object leaves the view during the approach (the control
+// law's `features_lost`).
 //
 //   command         --->+----------------------+--> velocity  the command sent to the arm (zero without one)
 //   tcp_pose        --->| mission.safety_guard |--> stop      bool, true while the guard holds the arm
 //   table_contact   --->|                      |--> status
-//   approach_status --->+----------------------+
+//   approach_status --->|                      |
+//   left_force_n    --->|                      |
+//   right_force_n   --->+----------------------+
 // Signals: left_view (the object left an image during the approach; once per loss),
 // outside_workspace (the tcp left the box; once per excursion).
+#include <algorithm>
+
 #include "agarre/control/velocity_limits.hpp"
 #include "agarre/mission/workspace_guard.hpp"
 #include "mission_component.hpp"
@@ -28,6 +34,10 @@ class SafetyGuard final : public Component {
                       "The tcp beyond the box by more than this raises outside_workspace (the arm lags its clipped "
                       "command by a fraction of a millimetre)")
         .range(0.0, 1.0).units("m");
+    declare_parameter("max_finger_force_n", box_.max_finger_force_n, 30.0,
+                      "While a finger presses harder than this, the arm does not move down (the final close stops its "
+                      "descent at 20 N, the grip is 6 N); 0: no bound")
+        .range(0.0, 1000.0).units("N");
     declare_parameter("max_linear_m_s", limits_.max_linear_speed_m_s, 0.12, "Speed limit; 0: none").range(0.0, 10.0).units("m/s");
     declare_parameter("max_angular_rad_s", limits_.max_angular_speed_rad_s, 1.0, "Turn rate limit; 0: none").range(0.0, 50.0).units("rad/s");
     declare_parameter("max_linear_m_s2", limits_.max_linear_acceleration_m_s2, 0.6, "Acceleration limit; 0: none")
@@ -74,7 +84,8 @@ class SafetyGuard final : public Component {
     Screw command = control::limit_twist(desired, previous_, limits_, period).twist;
     if (const std::vector<double>* p = tcp_pose_.get()) {
       if (const auto pose = pose_from_vector(*p)) {
-        const GuardResult g = guard_workspace(command, *pose, box_, table_contact_.get() && *table_contact_.get(), period);
+        const double force = std::max(left_force_.get() ? *left_force_.get() : 0.0, right_force_.get() ? *right_force_.get() : 0.0);
+        const GuardResult g = guard_workspace(command, *pose, box_, table_contact_.get() && *table_contact_.get(), period, force);
         command = g.command;
         if (g.outside && !outside_) ctx.raise("outside_workspace", g.reason);
         outside_ = g.outside;
@@ -93,6 +104,8 @@ class SafetyGuard final : public Component {
   Input<std::vector<double>>& tcp_pose_ =
       declare_input<std::vector<double>>("tcp_pose", "The tool pose [x y z qx qy qz qw] in the world", Presence::optional);
   Input<bool>& table_contact_ = declare_input<bool>("table_contact", "A finger touches the table", Presence::optional);
+  Input<double>& left_force_ = declare_input<double>("left_force_n", "Normal force on the left finger [N]", Presence::optional);
+  Input<double>& right_force_ = declare_input<double>("right_force_n", "Normal force on the right finger [N]", Presence::optional);
   Input<std::string>& approach_status_ =
       declare_input<std::string>("approach_status", "The control law's status (control.visual_servo's status)", Presence::optional);
   Output<std::vector<double>>& velocity_ =
@@ -111,4 +124,4 @@ class SafetyGuard final : public Component {
 }  // namespace agarre::mission
 
 AGARRE_COMPONENT(agarre::mission::SafetyGuard, "mission.safety_guard",
-                 "Speed, acceleration, workspace and table guard of the arm's command; stops when the object leaves the view.")
+                 "Speed, acceleration, workspace, table and finger force guard of the arm's command; stops when the object leaves the view.")

@@ -12,8 +12,8 @@
   <input name="table_contact" to="close.table_contact guard.table_contact" doc="A finger touches the table"/>
   <input name="touched" to="lift.touched close.touched" doc="Name of the object held or touched"/>
   <input name="width_m" to="close.width_m" doc="The gripper's opening (sim.gripper's width_m)"/>
-  <input name="left_force_n" to="close.left_force_n" doc="Normal force on the left (+X_e) finger (sim.finger_contacts)"/>
-  <input name="right_force_n" to="close.right_force_n" doc="Normal force on the right (-X_e) finger (sim.finger_contacts)"/>
+  <input name="left_force_n" to="close.left_force_n guard.left_force_n" doc="Normal force on the left (+X_e) finger (sim.finger_contacts)"/>
+  <input name="right_force_n" to="close.right_force_n guard.right_force_n" doc="Normal force on the right (-X_e) finger (sim.finger_contacts)"/>
   <output name="velocity" from="guard.velocity" doc="The screw for the arm [vx vy vz wx wy wz] in the end-effector frame"/>
   <output name="gripper" from="gripper_command.out" doc="The gripper's command"/>
   <output name="gripper_width_m" from="close.gripper_width_m" doc="The opening for the 'width' command"/>

@@ -5,7 +5,7 @@
 namespace agarre::mission {
 
 GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact,
-                            double period_s) {
+                            double period_s, double finger_force_n) {
   GuardResult out;
   out.command = command;
   const Eigen::Matrix3d& r = pose.linear();
@@ -35,6 +35,12 @@ GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose,
     v_world.z() = 0.0;
     out.clipped = true;
     out.reason += std::string(out.reason.empty() ? "" : "; ") + "a finger touches the table";
+  }
+  if (box.max_finger_force_n > 0.0 && finger_force_n > box.max_finger_force_n && v_world.z() < 0.0) {
+    v_world.z() = 0.0;
+    out.clipped = true;
+    out.reason += std::string(out.reason.empty() ? "" : "; ") + "a finger presses " + std::to_string(finger_force_n) +
+                  " N, more than " + std::to_string(box.max_finger_force_n) + " N";
   }
   out.command.head<3>() = r.transpose() * v_world;
   return out;

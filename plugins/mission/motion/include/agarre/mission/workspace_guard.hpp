@@ -1,6 +1,7 @@
 // The safety guard of the mission (issue 8, thesis §7.3 "concurrent behaviors"): a command that
-// would take the tool out of its workspace box, or push a finger into the table, loses the
-// offending part. Plain C++ and Eigen, no framework.
+// would take the tool out of its workspace box, push a finger into the table, or push down while
+// a finger presses harder than the arm may (issue 24), loses the offending part. Plain C++ and
+// Eigen, no framework.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,6 +18,8 @@ struct Workspace {
   // The tcp counts as outside (GuardResult::outside) only beyond the box by more than this: the
   // arm follows a clipped command with a lag of a fraction of a millimetre.
   double outside_tolerance_m = 0.0;
+  // While a finger presses harder than this, no motion down (world -Z); 0: no bound.
+  double max_finger_force_n = 0.0;
 };
 
 struct GuardResult {
@@ -29,8 +32,9 @@ struct GuardResult {
 // `command`, `pose`: the screw in e and world_T_e. `table_contact`: a finger touches the table
 // (downward motion removed). Rotations are never removed: they do not move the tcp. With a
 // period_s > 0 the motion is also slowed so that one period of it ends on the box's face, not
-// beyond it; 0: only motion from outside further out is removed.
+// beyond it; 0: only motion from outside further out is removed. `finger_force_n`: the larger of
+// the two fingers' forces, against box.max_finger_force_n.
 GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose, const Workspace& box, bool table_contact,
-                            double period_s = 0.0);
+                            double period_s = 0.0, double finger_force_n = 0.0);
 
 }  // namespace agarre::mission
