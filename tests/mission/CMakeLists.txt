@@ -7,6 +7,7 @@ endif()
 
 add_executable(agarre_mission_tests motion_test.cpp final_close_test.cpp)
 target_link_libraries(agarre_mission_tests PRIVATE agarre_test_support agarre::mission_motion Catch2::Catch2)
+add_dependencies(agarre_mission_tests agarre_mission)  # the final close's refusal loads the plugin
 agarre_set_warnings(agarre_mission_tests)
 catch_discover_tests(agarre_mission_tests TEST_PREFIX "mission: ")
 

@@ -1,9 +1,11 @@
 // Tests of the final close's descent (issue 24; plugins/mission/motion descent.hpp): a finger that
 // lands on the object or presses too hard stops the descent, and each retry goes down wider,
-// then beside the first line, never beyond the gripper's opening.
+// then beside the first line, never beyond the gripper's opening; the component's refusal of
+// inconsistent force parameters.
 #include <catch2/catch.hpp>
 
 #include "agarre/mission/descent.hpp"
+#include "test_support.hpp"
 
 using namespace agarre::mission;
 
@@ -98,4 +100,14 @@ TEST_CASE("a retry never opens beyond the gripper, and a single finger's move sh
   const DescentTry none = realign(t, kLeftFinger | kRightFinger, 1, params);
   CHECK(none.opening_m == Approx(0.10));
   CHECK(none.offset_e_m.x() == Approx(0.0).margin(1e-15));
+}
+
+TEST_CASE("the final close refuses a touch threshold at or above its force bound, naming both parameters", "[refusal]") {
+  const auto loaded = agarre::test::load_text(R"(<task name="t">
+  <clock mode="free" period="0.04"/>
+  <component id="close" type="mission.final_close"><param name="contact_force_n" value="25"/></component>
+</task>)");
+  CHECK_FALSE(loaded.task);
+  CHECK_THAT(loaded.errors(), Catch::Contains("component 'close' (mission.final_close) refused its configuration: parameter "
+                                              "'contact_force_n' (25.00 N) must be below 'max_descent_force_n' (20.00 N)"));
 }

@@ -8,7 +8,7 @@
 //   descend  to the fingertip height; a finger touching the table lightly stops it there, a
 //            finger on anything else (it landed on the object) or pressing harder than
 //            max_descent_force_n stops it at once (issue 24: with the arm such a finger was
-//            pressed on the object at up to 390 N until the state's timeout), then
+//            pressed on the object at 146-558 N until the state's timeout), then
 //   back_off up retry_rise_m, and
 //   realign  wider and, from the second retry on, shifted along Y_e (mission::realign); down
 //            again, at most max_descent_retries times,
