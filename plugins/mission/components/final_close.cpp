@@ -164,6 +164,8 @@ class FinalClose final : public Component {
         break;
       }
       case Phase::back_off:
+        // The stop takes effect a cycle after the touch was read: its force counts too.
+        peak_force_n_ = std::max({peak_force_n_, reading.left_force_n, reading.right_force_n});
         command = screw_towards(*pose, retreat_to_, retry_);
         if (reached(*pose, retreat_to_, 0.001, 0.02)) {
           if (tries_ > max_retries_) {
@@ -321,7 +323,7 @@ class FinalClose final : public Component {
   double table_backoff_m_, open_wait_s_, close_timeout_s_, min_width_m_;
   DescentLimits limits_;
   RealignParams realign_;
-  int max_retries_ = 3;
+  int max_retries_ = 5;
   double retry_rise_m_ = 0.01;
   Eigen::Isometry3d e_T_left_ = Eigen::Isometry3d::Identity();
   VisitTracker visit_;
