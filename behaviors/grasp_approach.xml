@@ -67,6 +67,8 @@
 
   <component id="generator" type="control.target_generator">
     <param name="max_turn_deg" value="135"/>  <!-- no half turns of the grasp (docs/control.md, departure 18) -->
+    <!-- Objects near the view's size: a box corner a few pixels out is not the object (docs/control.md, departure 19). -->
+    <param name="observability_margin_px" value="12"/>
   </component>
   <connect from="tracker.grasp" to="generator.left_grasp"/>
   <connect from="gate.right_grasp" to="generator.right_grasp"/>

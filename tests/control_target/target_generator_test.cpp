@@ -140,3 +140,25 @@ TEST_CASE("a landmark that cannot be recovered is refused when the generator is 
   no_baseline.baseline_m = 0.0;
   CHECK_THROWS_WITH(TargetGenerator(no_baseline, testing::scene_landmark()), Contains("unusable stereo head"));
 }
+
+TEST_CASE("observability_margin_px lets a box corner a few pixels out count as observable, not a far one") {
+  // The object's box reaches a few pixels above the top of both images at the target.
+  const auto near = testing::observe(testing::rectangle(-0.02, 0.03, -0.01, 0.125));
+  const auto far = testing::observe(testing::rectangle(-0.02, 0.03, -0.01, 0.19));
+  TargetGenerator thesis = scene_generator();
+  const TargetGeneratorOutput& strict = thesis.step(input(*near, GraspTrackingStatus::new_grasp));
+  REQUIRE(strict.has_target);
+  CHECK_FALSE(strict.feasibility.observable);
+  const double v = strict.left.box[1].pixel.v_px;
+  INFO("P_bb2* at v = " << v << " px");
+  REQUIRE(v < -0.5);
+  REQUIRE(v > -12.0);
+  TargetGenerator tolerant(testing::sim_head(), testing::scene_landmark(), 180.0, 12.0);
+  CHECK(tolerant.step(input(*near, GraspTrackingStatus::new_grasp)).feasibility.observable);
+  const TargetGeneratorOutput& still = tolerant.step(input(*far, GraspTrackingStatus::new_grasp));
+  CHECK_FALSE(still.feasibility.observable);
+  REQUIRE_FALSE(still.feasibility.reasons.empty());
+  CHECK_THAT(still.feasibility.reasons[0], Contains("(observability_margin_px 12)"));
+  CHECK_THROWS_WITH(TargetGenerator(testing::sim_head(), testing::scene_landmark(), 180.0, -1.0),
+                    Contains("observability_margin_px"));
+}

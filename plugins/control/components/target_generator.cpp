@@ -86,6 +86,12 @@ class TargetGeneratorComponent final : public Component {
                       "180: the thesis")
         .range(90.0, 180.0)
         .units("deg");
+    declare_parameter("observability_margin_px", observability_margin_px_, 0.0,
+                      "A target bounding box corner may lie this far outside an image and the target still count as "
+                      "observable (a departure: the box's corners lie beyond the silhouette unless the object fills "
+                      "them); 0: the thesis's test")
+        .range(0.0, 1000.0)
+        .units("px");
   }
 
   Status configure() override {
@@ -98,7 +104,8 @@ class TargetGeneratorComponent final : public Component {
     const LandmarkRead read = read_landmark_file(landmark_);
     if (!read.ok()) return Status::refuse("parameter 'landmark': " + join_sentences(read.errors));
     try {
-      generator_ = std::make_unique<TargetGenerator>(choice.calibration->head, *read.landmark, max_turn_deg_);
+      generator_ = std::make_unique<TargetGenerator>(choice.calibration->head, *read.landmark, max_turn_deg_,
+                                                     observability_margin_px_);
     } catch (const std::invalid_argument& e) {
       return Status::refuse("parameter 'landmark' ('" + landmark_ + "') with parameter 'calibration' ('" +
                             (calibration_.empty() ? std::string("the simulated head") : calibration_) +
@@ -239,6 +246,7 @@ class TargetGeneratorComponent final : public Component {
   std::string calibration_;
   std::unique_ptr<TargetGenerator> generator_;
   double max_turn_deg_ = 180.0;
+  double observability_margin_px_ = 0.0;
   std::uint64_t computations_ = 0;       // targets computed since start(): the target's `computation`
   std::uint64_t computed_at_cycle_ = 0;  // the cycle of the last computation
   FailureLog failures_{*this};

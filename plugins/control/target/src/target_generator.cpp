@@ -1,5 +1,6 @@
 #include "agarre/control/target_generator.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "agarre/control/target_bounding_box.hpp"
@@ -73,13 +74,17 @@ CameraTarget target_in(const vision::CameraIntrinsics& camera, const LandmarkSeg
 
 }  // namespace
 
-TargetGenerator::TargetGenerator(vision::StereoHead head, LandmarkImage landmark, double max_turn_deg)
+TargetGenerator::TargetGenerator(vision::StereoHead head, LandmarkImage landmark, double max_turn_deg,
+                                 double observability_margin_px)
     : head_(std::move(head)),
       left_landmark_(recovered(head_, landmark, vision::CameraSide::left)),
       right_landmark_(recovered(head_, landmark, vision::CameraSide::right)),
-      max_turn_deg_(max_turn_deg) {
+      max_turn_deg_(max_turn_deg),
+      observability_margin_px_(observability_margin_px) {
   if (!(max_turn_deg >= 90.0 && max_turn_deg <= 180.0))
     throw std::invalid_argument("max_turn_deg must be in [90, 180] degrees, got " + std::to_string(max_turn_deg));
+  if (!(observability_margin_px >= 0.0 && std::isfinite(observability_margin_px)))
+    throw std::invalid_argument("observability_margin_px must be >= 0 px, got " + std::to_string(observability_margin_px));
 }
 
 void TargetGenerator::reset() { output_ = TargetGeneratorOutput{}; }
@@ -101,7 +106,7 @@ void TargetGenerator::compute(const GraspView& view) {
   Feasibility& f = output_.feasibility;  // §6.4.4
   f.reasons.clear();
   f.grasp_size_ok = grasp_size_test(output_.parameters.grasp.grasp_size_m, left_landmark_.length_m, f.reasons);
-  f.observable = observability_test(output_.left.box, output_.right.box, head_, f.reasons);
+  f.observable = observability_test(output_.left.box, output_.right.box, head_, f.reasons, observability_margin_px_);
 }
 
 const TargetGeneratorOutput& TargetGenerator::step(const TargetGeneratorInput& input) {

@@ -70,7 +70,10 @@ class TargetGenerator final {
   // Throws std::invalid_argument when the head is unusable or the landmark cannot be
   // recovered in either camera (the message says why).
   // max_turn_deg: see measure_target_parameters (180: the thesis's base side).
-  TargetGenerator(vision::StereoHead head, LandmarkImage landmark, double max_turn_deg = 180.0);
+  // observability_margin_px: see observability_test (0: the thesis's test). Throws
+  // std::invalid_argument when it is negative or not finite.
+  TargetGenerator(vision::StereoHead head, LandmarkImage landmark, double max_turn_deg = 180.0,
+                  double observability_margin_px = 0.0);
 
   const TargetGeneratorOutput& step(const TargetGeneratorInput& input);
   void reset();  // forget the held target
@@ -87,6 +90,7 @@ class TargetGenerator final {
   LandmarkSegment left_landmark_;
   LandmarkSegment right_landmark_;
   double max_turn_deg_ = 180.0;
+  double observability_margin_px_ = 0.0;
   TargetGeneratorOutput output_;
 };
 

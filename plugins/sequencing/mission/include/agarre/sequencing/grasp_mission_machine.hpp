@@ -5,8 +5,8 @@
 // MSM does not compile as C++20, PLATFORM_NOTES); this header is plain C++ for both.
 #pragma once
 
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace agarre::sequencing {
