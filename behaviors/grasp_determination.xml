@@ -19,6 +19,7 @@
   <param name="gamma_px" to="search.gamma_px" doc="Largest distance from the grasp line to the centroid"/>
   <param name="finger_width_px" to="search.finger_width_px" doc="Projected fingertip width"/>
   <param name="max_opening_px" to="search.max_opening_px" doc="Largest opening of the gripper on the image"/>
+  <param name="quality_model" to="search.quality_model" doc="Learned quality data file; empty: the hand-set weights"/>
 
   <behavior id="perception" file="primary_perception.xml"/>
   <component id="search" type="grasp.search"/>

@@ -64,6 +64,11 @@ if(TARGET agarre::sim_world AND TARGET agarre_mission AND NOT TARGET agarre::cam
   add_subdirectory(campaign)
 endif()
 
+# Grasp trials for the learned quality (issue 24): else added by tests/grasp_trials.
+if(TARGET agarre::sim_physics AND TARGET agarre::grasp_search AND NOT TARGET agarre::grasp_trials)
+  add_subdirectory(grasp_trials)
+endif()
+
 # Hot swap (issue 9): set/swap/reload latency and a 25 Hz timeline with swaps.
 agarre_add_benchmark(agarre_bench_hot_swap hot_swap_bench.cpp)
 target_link_libraries(agarre_bench_hot_swap PRIVATE spdlog::spdlog)  # to quieten the per-swap log lines

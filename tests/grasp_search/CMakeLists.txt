@@ -13,6 +13,7 @@ add_executable(agarre_grasp_search_tests
   degenerate_test.cpp
   brute_force_test.cpp
   pairs_test.cpp
+  learned_quality_test.cpp
 )
 target_link_libraries(agarre_grasp_search_tests PRIVATE agarre_catch_main
   agarre::grasp_search opencv_imgcodecs opencv_imgproc Catch2::Catch2)

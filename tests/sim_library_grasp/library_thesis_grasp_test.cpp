@@ -5,73 +5,15 @@
 // held after descend, close, lift 10 cm, hold 2 s and carry 10 cm sideways (floating gripper).
 #include <catch2/catch.hpp>
 
-#include <opencv2/imgproc.hpp>
 #include <set>
 
-#include "agarre/grasp/grasp_search.hpp"
+#include "agarre/grasp_trials/grasp_trial.hpp"
 #include "agarre/sim/object_file.hpp"
-#include "agarre/vision/object_extractor.hpp"
-#include "physics_fixture.hpp"
 
 using namespace agarre;
 using namespace agarre::sim;
 
 namespace {
-
-constexpr double kMetresPerPixel = 0.00025;
-constexpr double kFingerWidthM = 0.02;      // the finger pads of sim/robots/agarre_arm.urdf
-constexpr double kMaxGraspWidthM = 0.07;    // 10 cm opening less the script's 1.5 cm margins
-
-struct Raster {
-  cv::Mat binary;
-  Eigen::Vector2d origin_px;  // pixel of the object frame's origin
-  cv::Point to_px(const Eigen::Vector2d& p) const {
-    return {static_cast<int>(std::lround(origin_px.x() + p.x() / kMetresPerPixel)),
-            static_cast<int>(std::lround(origin_px.y() - p.y() / kMetresPerPixel))};
-  }
-  Eigen::Vector2d to_m(const cv::Point2d& px) const {
-    return {(px.x - origin_px.x()) * kMetresPerPixel, -(px.y - origin_px.y()) * kMetresPerPixel};
-  }
-};
-
-// The silhouette as the camera would see it from straight above (y up in the object frame is
-// up in the image).
-Raster rasterise(const PolygonWithHoles& shape) {
-  const int size = static_cast<int>(0.18 / kMetresPerPixel);
-  Raster r{cv::Mat::zeros(size, size, CV_8UC1), {size / 2.0, size / 2.0}};
-  const auto ring_px = [&](const Ring& ring) {
-    std::vector<cv::Point> out;
-    for (const auto& p : ring) out.push_back(r.to_px(p));
-    return out;
-  };
-  cv::fillPoly(r.binary, std::vector<std::vector<cv::Point>>{ring_px(shape.outer)}, cv::Scalar(255), cv::LINE_8);
-  for (const auto& hole : shape.holes)
-    cv::fillPoly(r.binary, std::vector<std::vector<cv::Point>>{ring_px(hole)}, cv::Scalar(0), cv::LINE_8);
-  return r;
-}
-
-// The best squeezing candidate of the thesis's search, if any.
-std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> thesis_grasp(const ObjectModel& model) {
-  const Raster r = rasterise(model.shape);
-  vision::ObjectExtractor extractor;
-  vision::ObjectList objects;
-  if (!extractor.extract(r.binary, objects).ok || objects.objects.empty()) return std::nullopt;
-  grasp::SearchParams params;
-  params.evaluation.gripper.finger_width_px = kFingerWidthM / kMetresPerPixel;
-  params.evaluation.gripper.max_opening_px = kMaxGraspWidthM / kMetresPerPixel;
-  grasp::GraspSearcher searcher(params);
-  grasp::SearchResult result;
-  searcher.search(objects.objects.front(), result);
-  for (const auto& c : result.candidates) {
-    if (c.evaluation.type != grasp::GraspType::squeezing) continue;
-    // Fingers closing from outside touch only the external contour (contour 0): a contact on a
-    // hole's edge would need a finger inside the hole.
-    if (c.first.contour != 0 || c.second.contour != 0) continue;
-    if (c.evaluation.opening_px > params.evaluation.gripper.max_opening_px) continue;
-    return std::make_pair(r.to_m(c.point1), r.to_m(c.point2));
-  }
-  return std::nullopt;
-}
 
 // Known, explained exceptions (docs/sim.md "Object library"); the test fails when one goes away
 // too, so that the list stays true.
@@ -93,30 +35,24 @@ TEST_CASE("every library object that fits the gripper is held at the thesis's gr
   int fitted = 0, held = 0;
   std::string misses, unfit, deep, unexpected;
   for (const ObjectModel& model : library.objects) {
-    const auto grasp = thesis_grasp(model);
-    if (!grasp) {
+    // The best squeezing candidate on the external contour within the opening, if any.
+    const auto search = grasp_trials::search_true_outline(model);
+    if (!search || search->candidates.empty()) {
       unfit += " " + model.name;
       continue;
     }
+    const std::pair<Eigen::Vector2d, Eigen::Vector2d> grasp{search->candidates.front().point1_m,
+                                                            search->candidates.front().point2_m};
     ++fitted;
-    auto world = test::make_world(RobotMode::floating_gripper, RobotSpec::tool_down(Eigen::Vector3d(0.5, 0.05, 0.12)));
-    RigidObjectSpec spec;
-    spec.name = model.name;
-    spec.pieces = model.pieces;
-    spec.thickness_m = model.thickness_m;
-    spec.mass_kg = model.mass.mass_kg;
-    spec.centre_of_mass_m = model.mass.centre_of_mass_m;
-    spec.inertia_about_com_kg_m2 = model.mass.inertia_kg_m2;
-    spec.friction = model.friction;
-    spec.pose = Eigen::Isometry3d(Eigen::Translation3d(0.5, 0.05, 0.0));
-    GraspTarget target;
-    target.object = test::add_settled(*world, spec);
-    const Eigen::Isometry3d pose = world->object_pose(target.object);
-    target.point_a_world = pose * Eigen::Vector3d(grasp->first.x(), grasp->first.y(), 0.0);
-    target.point_b_world = pose * Eigen::Vector3d(grasp->second.x(), grasp->second.y(), 0.0);
-    ScriptedGraspParams params;
-    params.fingertip_height_m = std::min(0.004, 0.4 * model.thickness_m);
-    const ScriptedGraspOutcome out = run_scripted_grasp(*world, target, params);
+    grasp_trials::TrialSetup setup;
+    setup.urdf_path = AGARRE_SIM_DIR_FOR_TESTS "/robots/agarre_arm.urdf";
+    grasp_trials::TrialPerturbation nominal;
+    nominal.friction = model.friction;
+    std::string error;
+    const auto outcome = grasp_trials::run_grasp_trial(model, grasp.first, grasp.second, nominal, setup, &error);
+    INFO(model.name << ": " << error);
+    REQUIRE(outcome);
+    const ScriptedGraspOutcome& out = *outcome;
     if ((out.max_penetration_mm >= 1.5) != (kKnownPadCollisions.count(model.name) > 0))
       deep += " " + model.name + " (" + std::to_string(out.max_penetration_mm) + " mm)";
     if (out.held != (kKnownMisses.count(model.name) == 0)) unexpected += " " + model.name;
@@ -124,8 +60,8 @@ TEST_CASE("every library object that fits the gripper is held at the thesis's gr
       ++held;
     } else {
       misses += " " + model.name + " (" + out.reason + ", slip " + std::to_string(out.slip_mm) + " mm, grasp (" +
-                std::to_string(grasp->first.x()) + ", " + std::to_string(grasp->first.y()) + ") (" +
-                std::to_string(grasp->second.x()) + ", " + std::to_string(grasp->second.y()) + "), penetration " +
+                std::to_string(grasp.first.x()) + ", " + std::to_string(grasp.first.y()) + ") (" +
+                std::to_string(grasp.second.x()) + ", " + std::to_string(grasp.second.y()) + "), penetration " +
                 std::to_string(out.max_penetration_mm) + " mm, width " + std::to_string(out.closed_width_m) + ")";
     }
   }

@@ -7,6 +7,8 @@
 // selected grasp only when the search found a feasible one. No object, no outputs. When a
 // search finds no grasp after one was found, `infeasible` is raised once (like
 // vision.select_object's `lost`), and the failure is logged when it starts or changes.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -53,6 +55,12 @@ class SearchGrasp final : public Component {
     std::snprintf(text, sizeof text, ": %s grasp, quality %.4f, %d of 5 tests fail, best of %zu candidates",
                   std::string(to_string(best.type)).c_str(), best.quality, best.failing, result_.candidates.size());
     line += text;
+    if (const auto& learned = search_.params.learned_quality) {
+      const QualityContext context{std::sqrt(std::max(0.0, object->moments.area_px2)),
+                                   search_.params.evaluation.gripper.max_opening_px};
+      std::snprintf(text, sizeof text, ", learned P(held) %.2f", learned->probability(best, context));
+      line += text;
+    }
     summarize(*result_.best, best, grasp_.write_at(time_s));
     found_ = true;
     failures_.succeeded();

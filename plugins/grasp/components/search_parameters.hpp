@@ -5,6 +5,7 @@
 // and at configure: if (auto error = search_.resolve()) return Status::refuse(*error);
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "agarre/grasp/grasp_search.hpp"
 #include "agarre/grasp/gripper.hpp"
+#include "agarre/grasp/learned_quality.hpp"
 
 namespace agarre::grasp {
 
@@ -24,6 +26,7 @@ struct SearchParameterValues {
   double depth_m = 1.0;
   double focal_length_px = 666.67;
   double max_opening_m = 0.0;  // 0: the opening is max_opening_px
+  std::string quality_model;   // a learned quality's data file; empty: the hand-set weights
 
   // The gripper with its largest opening projected at `depth` when max_opening_m is set (the
   // object grows on the image as the camera approaches it), else the resolved one.
@@ -44,6 +47,16 @@ struct SearchParameterValues {
       validate(params);
     } catch (const std::invalid_argument& e) {
       return parameter_names(e.what());
+    }
+    params.learned_quality.reset();
+    if (!quality_model.empty()) {
+      QualityModelLoad load = load_quality_model(quality_model);
+      if (!load.model) {
+        std::string message = "parameter 'quality_model': the file is refused:";
+        for (const std::string& error : load.errors) message += "\n  " + error;
+        return message;
+      }
+      params.learned_quality = std::make_shared<const LearnedQuality>(std::move(*load.model));
     }
     return std::nullopt;
   }
@@ -135,6 +148,10 @@ void declare_search_parameters(Declare&& declare, SearchParameterValues& v) {
   declare("facing_point_contacts", v.params.facing_point_contacts, false,
           "When no two regions give a feasible grasp, pair each region with the contour's point facing it across "
           "the object (a corner: a triangle's side against its opposite corner); a departure from the thesis");
+  declare("quality_model", v.quality_model, std::string(),
+          "Data file of a grasp quality learned from physical trials (docs/grasp-search.md, \"Learned quality\"), "
+          "relative to the current directory: it ranks the candidates instead of the weighted quality; empty: the "
+          "hand-set weights");
 }
 
 }  // namespace agarre::grasp

@@ -13,4 +13,6 @@ agarre_add_algorithm_library(agarre_grasp_search ALIAS grasp_search
   src/grasp_search.cpp
   src/brute_force_search.cpp
   src/search_summary.cpp
-  PUBLIC agarre::vision_perception opencv_core)
+  src/learned_quality.cpp
+  PUBLIC agarre::vision_perception opencv_core
+  PRIVATE tinyxml2::tinyxml2)

@@ -212,13 +212,22 @@ SearchStatus GraspSearcher::search(const vision::ObjectDescription& object, Sear
     return result.status;
   }
   // Step 5.
-  finish_search(object, params_.evaluation.gripper, result);
+  finish_search(object, params_.evaluation.gripper, result, params_.learned_quality.get());
   return result.status;
 }
 
-void finish_search(const vision::ObjectDescription& object, const GripperModel& gripper, SearchResult& result) {
-  std::stable_sort(result.candidates.begin(), result.candidates.end(),
-                   [](const GraspCandidate& a, const GraspCandidate& b) { return better(a.evaluation, b.evaluation); });
+void finish_search(const vision::ObjectDescription& object, const GripperModel& gripper, SearchResult& result,
+                   const LearnedQuality* learned) {
+  if (learned) {
+    const QualityContext context{std::sqrt(std::max(0.0, object.moments.area_px2)), gripper.max_opening_px};
+    std::stable_sort(result.candidates.begin(), result.candidates.end(),
+                     [&](const GraspCandidate& a, const GraspCandidate& b) {
+                       return learned_better(a.evaluation, b.evaluation, *learned, context);
+                     });
+  } else {
+    std::stable_sort(result.candidates.begin(), result.candidates.end(),
+                     [](const GraspCandidate& a, const GraspCandidate& b) { return better(a.evaluation, b.evaluation); });
+  }
   const GraspCandidate& top = result.candidates.front();
   if (!top.evaluation.feasible) {
     fail(result, SearchStatus::none_feasible,

@@ -2,6 +2,7 @@
 // of each pair to two contact points, evaluation, sorting and selection of the best grasp.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,6 +13,7 @@
 #include "agarre/grasp/grasp_description.hpp"
 #include "agarre/grasp/grasp_evaluation.hpp"
 #include "agarre/grasp/grasp_regions.hpp"
+#include "agarre/grasp/learned_quality.hpp"
 #include "agarre/vision/object_description.hpp"
 
 namespace agarre::grasp {
@@ -32,6 +34,9 @@ struct SearchParams {
   // gives a feasible grasp, each region is also paired with the external contour's point facing
   // it (facing_point.hpp), refined over refine_radius_points on both sides.
   bool facing_point_contacts = false;
+  // Step 5 with a quality learned from trials (learned_quality.hpp, thesis §7.3): the candidates
+  // are ranked by learned_better() instead of better(); null: the hand-set weighted quality.
+  std::shared_ptr<const LearnedQuality> learned_quality;
 };
 
 // Throws std::invalid_argument naming the parameter when a value is out of range.
@@ -88,7 +93,9 @@ class GraspSearcher final {
 };
 
 // Shared by the search and the brute force: status and best description from sorted
-// candidates (sorts them). The object is copied into the description.
-void finish_search(const vision::ObjectDescription& object, const GripperModel& gripper, SearchResult& result);
+// candidates (sorts them by better(), or by learned_better() with `learned`). The object is
+// copied into the description.
+void finish_search(const vision::ObjectDescription& object, const GripperModel& gripper, SearchResult& result,
+                   const LearnedQuality* learned = nullptr);
 
 }  // namespace agarre::grasp
