@@ -55,6 +55,18 @@ Run run(const std::string& model) {
   return out;
 }
 
+// The errors of loading the task with `model` and of starting it.
+std::string refusal(const std::string& model) {
+  auto loaded = agarre::test::load_text(task_xml(model), agarre::test::source_dir() + "/tasks/quality_model_test.xml");
+  std::string errors = loaded.errors();
+  if (loaded.task) {
+    Executor ex(*loaded.task);
+    const Status started = ex.start();
+    errors += started ? std::string() : started.message;
+  }
+  return errors;
+}
+
 }  // namespace
 
 TEST_CASE("a task names a learned quality's data file and the search ranks by it", "[quality_model]") {
@@ -85,22 +97,10 @@ TEST_CASE("a bad quality model file is refused with its line, through the task",
       (dir / "bad.xml").string(),
       "<quality_model version=\"1\">\n  <intercept value=\"0\"/>\n"
       "  <term feature=\"q_gama\" mean=\"0\" scale=\"1\" weight=\"1\"/>\n</quality_model>\n");
-  auto loaded = agarre::test::load_text(task_xml(bad), agarre::test::source_dir() + "/tasks/quality_model_test.xml");
-  std::string errors = loaded.errors();
-  if (loaded.task) {
-    Executor ex(*loaded.task);
-    const Status started = ex.start();
-    errors += started ? std::string() : started.message;
-  }
+  const std::string errors = refusal(bad);
   CHECK_THAT(errors, Catch::Contains("quality_model"));
   CHECK_THAT(errors, Catch::Contains(bad + ":3: <term> feature=\"q_gama\" is not a measure"));
   const std::string missing = (dir / "missing.xml").string();
-  auto none = agarre::test::load_text(task_xml(missing), agarre::test::source_dir() + "/tasks/quality_model_test.xml");
-  std::string none_errors = none.errors();
-  if (none.task) {
-    Executor ex(*none.task);
-    const Status started = ex.start();
-    none_errors += started ? std::string() : started.message;
-  }
+  const std::string none_errors = refusal(missing);
   CHECK_THAT(none_errors, Catch::Contains(missing + ": cannot open the quality model file"));
 }

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <tuple>
 
 #include "agarre/campaign/results.hpp"
 #include "agarre/grasp_trials/quality_fit.hpp"
@@ -44,11 +45,18 @@ int main(int argc, char** argv) {
   std::vector<std::string> feature_names = {"q_alpha", "q_beta", "q_gamma", "failing", "opening_rel", "size_rel",
                                             "opening_over_size"};
   double l2 = 1.0;
+  std::string plan_out;
+  std::vector<std::string> evaluation_files;
   app.add_option("--trials", trials_files, "CSV files of agarre-grasp-trials")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_model, "The data file to write (e.g. plugins/grasp/data/learned_quality.xml)");
   app.add_option("--test-classes", test_classes, "Classes of the test split (default: the list of the docs)")->delimiter(',');
   app.add_option("--features", feature_names, "Measures of the model")->delimiter(',');
   app.add_option("--l2", l2, "L2 penalty on the standardised weights")->check(CLI::NonNegativeNumber);
+  app.add_option("--plan-out", plan_out,
+                 "Write the test objects' chosen candidates (image,rank) for an evaluation run of agarre-grasp-trials --plan");
+  app.add_option("--evaluation", evaluation_files,
+                 "CSV files of that evaluation run: the test split's rates are then judged by its trials")
+      ->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
 
   std::vector<grasp::QualityFeature> features;
@@ -90,8 +98,20 @@ int main(int argc, char** argv) {
     std::cout << "  " << std::left << std::setw(18) << grasp::to_string(t.feature) << std::right << " weight " << std::setw(10)
               << t.weight << "  (mean " << t.mean << ", scale " << t.scale << ")\n";
 
-  const auto report = [&](const char* title, const std::vector<grasp_trials::TrialRow>& split) {
-    const auto choices = grasp_trials::compare_choices(split, model);
+  std::vector<grasp_trials::TrialRow> evaluation_rows;
+  try {
+    for (const auto& file : evaluation_files) {
+      auto more = grasp_trials::read_trials_csv(file);
+      evaluation_rows.insert(evaluation_rows.end(), more.begin(), more.end());
+    }
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+  const auto report = [&](const char* title, const std::vector<grasp_trials::TrialRow>& split,
+                          const std::vector<grasp_trials::TrialRow>* rejudged_by) {
+    auto choices = grasp_trials::compare_choices(split, model);
+    if (rejudged_by) grasp_trials::rejudge(choices, *rejudged_by);
     int hk = 0, hn = 0, lk = 0, ln = 0, bk = 0, bn = 0, differ = 0;
     for (const auto& c : choices) {
       hk += c.hand_held, hn += c.hand_trials, lk += c.learned_held, ln += c.learned_trials;
@@ -100,11 +120,27 @@ int main(int argc, char** argv) {
     }
     std::cout << title << ": " << choices.size() << " objects, the model chooses another candidate on " << differ
               << "\n  hand-set weights (the search's choice): " << rate(hk, hn) << "\n  learned model:                          "
-              << rate(lk, ln) << "\n  best candidate tried (upper bound):     " << rate(bk, bn) << "\n";
+              << rate(lk, ln) << "\n";
+    if (!rejudged_by) std::cout << "  best candidate tried (upper bound):     " << rate(bk, bn) << "\n";
+    for (const auto& c : choices)
+      if (c.learned_rank != c.hand_rank)
+        std::cout << "    " << c.image << ": rank " << c.hand_rank << " held " << c.hand_held << "/" << c.hand_trials
+                  << ", the model's rank " << c.learned_rank << " held " << c.learned_held << "/" << c.learned_trials << "\n";
+    if (!plan_out.empty() && !rejudged_by && &split == &test_rows) {
+      std::ofstream plan(plan_out);
+      plan << "image,rank\n";
+      for (const auto& c : choices) {
+        plan << c.image << ',' << c.hand_rank << '\n';
+        if (c.learned_rank != c.hand_rank) plan << c.image << ',' << c.learned_rank << '\n';
+      }
+      std::cout << "written " << plan_out << "\n";
+    }
     return std::make_pair(campaign::wilson(hk, hn), campaign::wilson(lk, ln));
   };
-  report("training split", train_rows);
-  const auto [hand_ci, learned_ci] = report("test split", test_rows);
+  report("training split", train_rows, nullptr);
+  auto [hand_ci, learned_ci] = report("test split", test_rows, nullptr);
+  if (!evaluation_rows.empty())
+    std::tie(hand_ci, learned_ci) = report("test split, judged by the evaluation run's trials", test_rows, &evaluation_rows);
   const bool wins = learned_ci.low > hand_ci.high;
   std::cout << (wins ? "the learned model beats the hand-set weights on the test split (intervals do not overlap)\n"
                      : "the learned model does not beat the hand-set weights on the test split (the intervals overlap "

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace agarre::grasp_trials {
 
@@ -187,6 +188,23 @@ std::vector<ObjectChoice> compare_choices(const std::vector<TrialRow>& rows, con
     out.push_back(choice);
   }
   return out;
+}
+
+void rejudge(std::vector<ObjectChoice>& choices, const std::vector<TrialRow>& rows) {
+  std::map<std::pair<std::string, int>, std::pair<int, int>> counts;  // (image, rank) -> (held, trials)
+  for (const TrialRow& r : rows) {
+    auto& [held, trials] = counts[{r.image, r.rank}];
+    held += r.held ? 1 : 0;
+    ++trials;
+  }
+  const auto count = [&](const std::string& image, int rank) {
+    const auto it = counts.find({image, rank});
+    return it == counts.end() ? std::make_pair(0, 0) : it->second;
+  };
+  for (ObjectChoice& c : choices) {
+    std::tie(c.hand_held, c.hand_trials) = count(c.image, c.hand_rank);
+    std::tie(c.learned_held, c.learned_trials) = count(c.image, c.learned_rank);
+  }
 }
 
 void split_by_class(const std::vector<TrialRow>& rows, const std::set<std::string>& test, std::vector<TrialRow>& train_rows,

@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   grasp_trials::DrawRanges ranges;
   std::vector<std::string> only_classes;
+  std::string plan_file;
   app.add_option("--images", images, "Folder of binary silhouette images named <class>-<n>.png")->required()->check(CLI::ExistingDirectory);
   app.add_option("--out", out_csv, "CSV of the trials, one row per trial")->required();
   app.add_option("--work", work_dir, "Folder for the object files (default: <out>.objects)");
@@ -68,9 +69,29 @@ int main(int argc, char** argv) {
   app.add_option("--friction-max", ranges.friction_max);
   app.add_option("--offset-mm", ranges.max_lateral_offset_mm, "Grasp points shifted across the line, uniform in [-x, x] mm");
   app.add_option("--yaw-deg", ranges.max_yaw_error_deg, "Grasp line turned about its midpoint, uniform in [-x, x] deg");
+  app.add_option("--plan", plan_file,
+                 "CSV image,rank (agarre-grasp-quality-fit --plan-out): only these images and candidates, instead of "
+                 "--per-class, --candidates and --top")
+      ->check(CLI::ExistingFile);
   app.add_option("--urdf", urdf, "The arm's URDF (its gripper floats)")->check(CLI::ExistingFile);
   CLI11_PARSE(app, argc, argv);
   if (top > candidates) top = candidates;
+  std::map<std::string, std::vector<int>> plan_ranks;  // image file name -> ranks
+  if (!plan_file.empty()) {
+    std::ifstream in(plan_file);
+    std::string line;
+    std::getline(in, line);  // header
+    for (int number = 2; std::getline(in, line); ++number) {
+      const auto comma = line.rfind(',');
+      try {
+        if (comma == std::string::npos) throw std::invalid_argument("no comma");
+        plan_ranks[line.substr(0, comma)].push_back(std::stoi(line.substr(comma + 1)));
+      } catch (const std::exception&) {
+        std::cerr << plan_file << ":" << number << ": expected image,rank\n";
+        return 2;
+      }
+    }
+  }
 
   // The images: per class, the lowest numbers.
   std::map<std::string, std::vector<std::pair<int, fs::path>>> by_class;
@@ -78,6 +99,7 @@ int main(int argc, char** argv) {
     if (!entry.is_regular_file()) continue;
     const auto [cls, number] = class_and_number(entry.path());
     if (!only_classes.empty() && std::find(only_classes.begin(), only_classes.end(), cls) == only_classes.end()) continue;
+    if (!plan_file.empty() && !plan_ranks.count(entry.path().filename().string())) continue;
     by_class[cls].push_back({number, entry.path()});
   }
   const fs::path work = work_dir.empty() ? fs::path(out_csv + ".objects") : fs::path(work_dir);
@@ -87,7 +109,8 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> class_of;  // object name -> class
   for (auto& [cls, list] : by_class) {
     std::sort(list.begin(), list.end());
-    for (int i = 0; i < per_class && i < static_cast<int>(list.size()); ++i) {
+    const int wanted = plan_file.empty() ? per_class : static_cast<int>(list.size());
+    for (int i = 0; i < wanted && i < static_cast<int>(list.size()); ++i) {
       fs::create_symlink(fs::absolute(list[i].second), staged / list[i].second.filename());
       class_of[list[i].second.stem().string()] = cls;
     }
@@ -126,7 +149,13 @@ int main(int argc, char** argv) {
       continue;
     }
     Plan plan{*load.model, std::move(*search), {}};
-    plan.ranks = grasp_trials::ranks_to_try(static_cast<int>(plan.search.candidates.size()), candidates, top);
+    const int available = static_cast<int>(plan.search.candidates.size());
+    if (plan_file.empty()) {
+      plan.ranks = grasp_trials::ranks_to_try(available, candidates, top);
+    } else {
+      for (const int rank : plan_ranks[name + ".png"])
+        if (rank >= 0 && rank < available) plan.ranks.push_back(rank);
+    }
     total += static_cast<int>(plan.ranks.size()) * trials;
     plans.push_back(std::move(plan));
   }

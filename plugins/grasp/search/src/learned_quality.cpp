@@ -67,19 +67,7 @@ void check_attributes(const tinyxml2::XMLElement& e, const std::set<std::string>
   }
 }
 
-std::string xml_attribute(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
+// "--" may not stand in a comment.
 std::string xml_comment(std::string text) {
   for (auto at = text.find("--"); at != std::string::npos; at = text.find("--", at)) text.replace(at, 2, "- -");
   return text;
@@ -224,23 +212,36 @@ QualityModelLoad load_quality_model(const std::filesystem::path& file) {
 std::string quality_model_xml(const LearnedQuality& model, const std::string& comment, const std::string& split_train,
                               const std::string& split_test,
                               const std::vector<std::pair<std::string, std::string>>& fit_attributes) {
-  std::ostringstream x;
-  x.precision(17);
-  if (!comment.empty()) x << "<!-- " << xml_comment(comment) << " -->\n";
-  x << "<quality_model version=\"1\">\n";
-  x << "  <intercept value=\"" << model.intercept << "\"/>\n";
-  for (const QualityTerm& t : model.terms)
-    x << "  <term feature=\"" << to_string(t.feature) << "\" mean=\"" << t.mean << "\" scale=\"" << t.scale
-      << "\" weight=\"" << t.weight << "\"/>\n";
-  if (!split_train.empty() || !split_test.empty())
-    x << "  <split train=\"" << xml_attribute(split_train) << "\" test=\"" << xml_attribute(split_test) << "\"/>\n";
-  if (!fit_attributes.empty()) {
-    x << "  <fit";
-    for (const auto& [name, value] : fit_attributes) x << " " << name << "=\"" << xml_attribute(value) << "\"";
-    x << "/>\n";
+  // tinyxml2 escapes the attributes and writes doubles with 17 digits (they read back exactly).
+  tinyxml2::XMLPrinter x;
+  x.PushHeader(false, true);
+  if (!comment.empty()) x.PushComment((" " + xml_comment(comment) + " ").c_str());
+  x.OpenElement("quality_model");
+  x.PushAttribute("version", "1");
+  x.OpenElement("intercept");
+  x.PushAttribute("value", model.intercept);
+  x.CloseElement();
+  for (const QualityTerm& t : model.terms) {
+    x.OpenElement("term");
+    x.PushAttribute("feature", std::string(to_string(t.feature)).c_str());
+    x.PushAttribute("mean", t.mean);
+    x.PushAttribute("scale", t.scale);
+    x.PushAttribute("weight", t.weight);
+    x.CloseElement();
   }
-  x << "</quality_model>\n";
-  return x.str();
+  if (!split_train.empty() || !split_test.empty()) {
+    x.OpenElement("split");
+    x.PushAttribute("train", split_train.c_str());
+    x.PushAttribute("test", split_test.c_str());
+    x.CloseElement();
+  }
+  if (!fit_attributes.empty()) {
+    x.OpenElement("fit");
+    for (const auto& [name, value] : fit_attributes) x.PushAttribute(name.c_str(), value.c_str());
+    x.CloseElement();
+  }
+  x.CloseElement();
+  return x.CStr();
 }
 
 }  // namespace agarre::grasp

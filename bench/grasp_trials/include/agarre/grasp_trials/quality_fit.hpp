@@ -56,6 +56,11 @@ struct ObjectChoice {
 
 std::vector<ObjectChoice> compare_choices(const std::vector<TrialRow>& rows, const grasp::LearnedQuality& model);
 
+// The same choices judged by other trials of the chosen candidates (an evaluation run of
+// agarre-grasp-trials --plan with another seed): each choice's held and trial counts become those
+// of `rows` for its image and rank; best_* are left as they were.
+void rejudge(std::vector<ObjectChoice>& choices, const std::vector<TrialRow>& rows);
+
 // Classes listed in `test` go to the test split, the others to training.
 void split_by_class(const std::vector<TrialRow>& rows, const std::set<std::string>& test, std::vector<TrialRow>& train_rows,
                     std::vector<TrialRow>& test_rows);
