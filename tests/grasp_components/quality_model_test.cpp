@@ -104,3 +104,9 @@ TEST_CASE("a bad quality model file is refused with its line, through the task",
   const std::string none_errors = refusal(missing);
   CHECK_THAT(none_errors, Catch::Contains(missing + ": cannot open the quality model file"));
 }
+
+TEST_CASE("the committed learned quality loads and ranks the still images", "[quality_model]") {
+  const Run learned = run(agarre::test::source_dir() + "/plugins/grasp/data/learned_quality.xml");
+  REQUIRE(learned.statuses.size() >= 5);
+  for (const std::string& status : learned.statuses) CHECK_THAT(status, Catch::Contains("learned P(held)"));
+}
