@@ -35,6 +35,15 @@ std::string rate(int k, int n) {
   return s.str();
 }
 
+std::vector<grasp_trials::TrialRow> read_all(const std::vector<std::string>& files) {
+  std::vector<grasp_trials::TrialRow> rows;
+  for (const auto& file : files) {
+    auto more = grasp_trials::read_trials_csv(file);
+    rows.insert(rows.end(), more.begin(), more.end());
+  }
+  return rows;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,12 +77,10 @@ int main(int argc, char** argv) {
     }
     features.push_back(*f);
   }
-  std::vector<grasp_trials::TrialRow> rows;
+  std::vector<grasp_trials::TrialRow> rows, evaluation_rows;
   try {
-    for (const auto& file : trials_files) {
-      auto more = grasp_trials::read_trials_csv(file);
-      rows.insert(rows.end(), more.begin(), more.end());
-    }
+    rows = read_all(trials_files);
+    evaluation_rows = read_all(evaluation_files);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 1;
@@ -98,16 +105,6 @@ int main(int argc, char** argv) {
     std::cout << "  " << std::left << std::setw(18) << grasp::to_string(t.feature) << std::right << " weight " << std::setw(10)
               << t.weight << "  (mean " << t.mean << ", scale " << t.scale << ")\n";
 
-  std::vector<grasp_trials::TrialRow> evaluation_rows;
-  try {
-    for (const auto& file : evaluation_files) {
-      auto more = grasp_trials::read_trials_csv(file);
-      evaluation_rows.insert(evaluation_rows.end(), more.begin(), more.end());
-    }
-  } catch (const std::exception& e) {
-    std::cerr << e.what() << "\n";
-    return 1;
-  }
   const auto report = [&](const char* title, const std::vector<grasp_trials::TrialRow>& split,
                           const std::vector<grasp_trials::TrialRow>* rejudged_by) {
     auto choices = grasp_trials::compare_choices(split, model);

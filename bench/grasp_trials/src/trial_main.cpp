@@ -5,6 +5,7 @@
 // the candidate's measures and whether the object was held.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -14,8 +15,6 @@
 #include <iostream>
 #include <map>
 #include <numbers>
-#include <set>
-#include <sstream>
 
 #include "agarre/campaign/silhouette_objects.hpp"
 #include "agarre/grasp_trials/grasp_trial.hpp"
