@@ -65,7 +65,7 @@ if(TARGET agarre::sim_world AND TARGET agarre_mission AND NOT TARGET agarre::cam
 endif()
 
 # Grasp trials for the learned quality (issue 24): else added by tests/grasp_trials.
-if(TARGET agarre::sim_physics AND TARGET agarre::grasp_search AND NOT TARGET agarre::grasp_trials)
+if(TARGET agarre::sim_world AND TARGET agarre::grasp_search AND NOT TARGET agarre::grasp_trials)
   add_subdirectory(grasp_trials)
 endif()
 

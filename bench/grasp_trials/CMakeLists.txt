@@ -10,7 +10,7 @@ agarre_add_algorithm_library(agarre_grasp_trials ALIAS grasp_trials
   src/grasp_trial.cpp
   src/trial_draws.cpp
   src/quality_fit.cpp
-  PUBLIC agarre::sim_physics agarre::sim_geometry agarre::grasp_search agarre::vision_perception Eigen3::Eigen
+  PUBLIC agarre::sim_physics agarre::sim_geometry agarre::sim_world agarre::grasp_search agarre::vision_perception Eigen3::Eigen
   PRIVATE opencv_imgproc)
 
 if(TARGET agarre::campaign_core AND TARGET agarre::campaign_objects)

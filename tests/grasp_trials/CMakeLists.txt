@@ -2,7 +2,7 @@
 # recovering known weights from labelled data, the draws and the candidates tried, the choices
 # each ranking makes. tests/ is configured before bench/: the trials' folder is added from here
 # when tests are built (bench/CMakeLists.txt then skips it); it needs the simulation's physics.
-if(TARGET agarre::sim_physics AND TARGET agarre::sim_geometry AND NOT TARGET agarre::grasp_trials)
+if(TARGET agarre::sim_physics AND TARGET agarre::sim_geometry AND TARGET agarre::sim_world AND NOT TARGET agarre::grasp_trials)
   add_subdirectory(${PROJECT_SOURCE_DIR}/bench/grasp_trials ${PROJECT_BINARY_DIR}/bench/grasp_trials)
 endif()
 if(TARGET agarre::grasp_trials)

@@ -1,5 +1,5 @@
 // Tests of the mission's motion library (plugins/mission/motion): tool motions by screws, the
-// final-close grasp plan, the workspace guard.
+// final-close grasp plan, the workspace guard (the final close's descent: final_close_test.cpp).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
@@ -61,6 +61,7 @@ TEST_CASE("screw_towards brings the tool to the goal, turning included, within i
 TEST_CASE("the grasp plan centres the tool on the grasp, along the grasp line, above the table") {
   GraspPlanParams params;
   params.opening_margin_m = 0.005;
+  params.lateral_error_m = 0.0;
   // A 40 mm grasp at 30 degrees, on a 10 mm thick object.
   const Eigen::Vector3d a(0.40, 0.00, 0.010), b = a + 0.04 * Eigen::Vector3d(std::cos(0.5236), std::sin(0.5236), 0.0);
   const GraspPlan plan = plan_grasp(a, b, 0.0, params);
@@ -87,6 +88,19 @@ TEST_CASE("the grasp plan turns the least of the two opposite yaws") {
   CHECK(below.at_grasp.translation().z() == Approx(0.0025));
   CHECK(below.above.translation().z() > 0.03);
   CHECK(std::abs(tool_yaw(turned.at_grasp)) == Approx(std::numbers::pi));
+}
+
+TEST_CASE("the grasp plan opens for the lateral error beyond the margins, up to the gripper's largest opening") {
+  // Issue 24: a 20 mm grasp was opened to 28 mm (4 mm each side) and a finger landed on the object.
+  const Eigen::Vector3d a(0.44, 0.0, 0.015), b(0.46, 0.0, 0.015);
+  GraspPlanParams params;  // margin 4 mm, lateral error 3 mm by default
+  CHECK(params.lateral_error_m == Approx(0.003));
+  CHECK(plan_grasp(a, b, 0.0, params).opening_m == Approx(0.034));
+  // Near the gripper's limit the lateral error is given up first, not the grasp.
+  const GraspPlan wide = plan_grasp({0.40, 0, 0.01}, {0.488, 0, 0.01}, 0.0, params);
+  REQUIRE(wide.ok());
+  CHECK(wide.opening_m == Approx(0.10));
+  CHECK_FALSE(plan_grasp({0.40, 0, 0.01}, {0.493, 0, 0.01}, 0.0, params).ok());  // 93 + 2 x 4 mm > 100 mm
 }
 
 TEST_CASE("the grasp plan refuses what the gripper cannot do, saying why") {
@@ -133,4 +147,25 @@ TEST_CASE("the workspace guard removes only the motion that leaves the box or pu
   g = guard_workspace(s, inside, box, true);
   CHECK(g.command(2) == Approx(0.0).margin(1e-15));
   CHECK_THAT(g.reason, Catch::Contains("table"));
+}
+
+TEST_CASE("the workspace guard stops pushing down while a finger presses harder than the bound") {
+  // Issue 24: a finger landed on the object and the arm went on pushing down at 280 N.
+  Workspace box;
+  box.max_finger_force_n = 30.0;
+  Screw down;
+  down << 0.002, 0.0, 0.01, 0.0, 0.0, 0.1;  // e +z is world -z (the tool points down)
+  const Eigen::Isometry3d pose = tool_down({0.45, 0.0, 0.015}, 0.0);
+  GuardResult g = guard_workspace(down, pose, box, false, 0.0, 280.0);
+  CHECK(g.clipped);
+  CHECK(g.command(2) == Approx(0.0).margin(1e-15));
+  CHECK(g.command(0) == Approx(0.002));  // sideways and turning are kept
+  CHECK(g.command(5) == Approx(0.1));
+  CHECK_THAT(g.reason, Catch::Contains("a finger presses 280") && Catch::Contains("more than 30"));
+  Screw up = down;
+  up(2) = -0.01;
+  CHECK_FALSE(guard_workspace(up, pose, box, false, 0.0, 280.0).clipped);  // backing off is allowed
+  CHECK_FALSE(guard_workspace(down, pose, box, false, 0.0, 30.0).clipped);
+  box.max_finger_force_n = 0.0;  // no bound
+  CHECK_FALSE(guard_workspace(down, pose, box, false, 0.0, 280.0).clipped);
 }

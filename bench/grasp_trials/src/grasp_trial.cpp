@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "agarre/sim/object_body.hpp"
 #include "agarre/sim/physics_world.hpp"
 #include "agarre/vision/object_extractor.hpp"
 
@@ -98,13 +99,7 @@ std::optional<sim::ScriptedGraspOutcome> run_grasp_trial(const sim::ObjectModel&
       sim::RobotSpec::tool_down(Eigen::Vector3d(setup.object_xy_m.x(), setup.object_xy_m.y(), setup.start_tcp_height_m));
   if (!world->load_robot(robot, error)) return std::nullopt;
 
-  sim::RigidObjectSpec spec;
-  spec.name = model.name;
-  spec.pieces = model.pieces;
-  spec.thickness_m = model.thickness_m;
-  spec.mass_kg = model.mass.mass_kg;
-  spec.centre_of_mass_m = model.mass.centre_of_mass_m;
-  spec.inertia_about_com_kg_m2 = model.mass.inertia_kg_m2;
+  sim::RigidObjectSpec spec = sim::body_of(model);
   spec.friction = perturbation.friction;
   spec.pose = Eigen::Isometry3d(Eigen::Translation3d(setup.object_xy_m.x(), setup.object_xy_m.y(), 0.0));
   sim::GraspTarget target;
