@@ -58,19 +58,27 @@ TEST_CASE("a renderer may be used from several threads, one after the other or a
   RenderedImage reference;
   REQUIRE(renderer->render(left_camera(), {true, true}, reference).ok());
 
+  // Catch2's assertions are not thread-safe (two threads checking at once corrupt its string
+  // streams, seen under ASan): the threads only render and count, the main thread checks.
+  const RenderCamera camera = left_camera();
   RenderedImage from_thread;
-  std::thread([&] { CHECK(renderer->render(left_camera(), {true, true}, from_thread).ok()); }).join();
+  bool thread_ok = false;
+  std::thread([&] { thread_ok = renderer->render(camera, {true, true}, from_thread).ok(); }).join();
+  CHECK(thread_ok);
   CHECK(same_images(reference, from_thread));
 
   RenderedImage a, b;
+  int a_ok = 0, b_ok = 0;
   std::thread first([&] {
-    for (int i = 0; i < 3; ++i) CHECK(renderer->render(left_camera(), {true, true}, a).ok());
+    for (int i = 0; i < 3; ++i) a_ok += renderer->render(camera, {true, true}, a).ok();
   });
   std::thread second([&] {
-    for (int i = 0; i < 3; ++i) CHECK(renderer->render(left_camera(), {true, true}, b).ok());
+    for (int i = 0; i < 3; ++i) b_ok += renderer->render(camera, {true, true}, b).ok();
   });
   first.join();
   second.join();
+  CHECK(a_ok == 3);
+  CHECK(b_ok == 3);
   CHECK(same_images(reference, a));
   CHECK(same_images(reference, b));
 }
