@@ -8,6 +8,7 @@ agarre_add_algorithm_library(agarre_campaign_core ALIAS campaign_core
   src/results.cpp
   src/runner.cpp
   src/mission_record.cpp
+  src/text_file.cpp
   PUBLIC nlohmann_json::nlohmann_json)
 
 # The campaign's figure, on the mission report's charts (OpenCV).
@@ -19,7 +20,8 @@ agarre_add_algorithm_library(agarre_campaign_figure ALIAS campaign_figure
 # Any folder of silhouette images as object files (--silhouettes), checked by the simulation's loader.
 agarre_add_algorithm_library(agarre_campaign_objects ALIAS campaign_objects
   SOURCES src/silhouette_objects.cpp
-  PUBLIC agarre::sim_geometry)
+  PUBLIC agarre::sim_geometry
+  PRIVATE agarre::campaign_core agarre::mission_report)
 
 add_executable(agarre-campaign main.cpp)
 target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core agarre::campaign_figure agarre::campaign_objects

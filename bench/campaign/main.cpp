@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -25,6 +24,7 @@
 #include "agarre/campaign/runner.hpp"
 #include "agarre/campaign/scene_writer.hpp"
 #include "agarre/campaign/silhouette_objects.hpp"
+#include "agarre/campaign/text_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace agarre::campaign;
@@ -62,12 +62,6 @@ std::vector<std::string> split(const std::string& text) {
   while (std::getline(s, w, ','))
     if (!w.empty()) out.push_back(w);
   return out;
-}
-
-bool write_file(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  return static_cast<bool>(f);
 }
 
 std::vector<std::string> library_objects(const fs::path& dir) {
@@ -209,8 +203,8 @@ int main(int argc, char** argv) {
     files.push_back(f);
     if (o.collect) continue;
     fs::create_directories(f.dir);
-    if (!write_file(f.scene, scene_xml(m, spec.perturbations, setup)) ||
-        (spec.perturbations.calibration && !write_file(f.calibration, rough_calibration_xml(m)))) {
+    if (!write_text_file(f.scene, scene_xml(m, spec.perturbations, setup)) ||
+        (spec.perturbations.calibration && !write_text_file(f.calibration, rough_calibration_xml(m)))) {
       std::cerr << "agarre-campaign: cannot write in " << f.dir << "\n";
       return 1;
     }
@@ -285,8 +279,8 @@ int main(int argc, char** argv) {
   fs::create_directories(out);
   const std::string stem = shard->count > 1 && !o.collect ? "results_shard" + std::to_string(shard->index) + "of" + std::to_string(shard->count) : "results";
   const std::string markdown = summary_markdown(summary, spec.methods);
-  if (!write_file(out / (stem + ".csv"), results_csv(results)) || !write_file(out / (stem + ".json"), results_json(results, summary).dump(2)) ||
-      !write_file(out / (stem == "results" ? "summary.md" : stem + "_summary.md"), markdown)) {
+  if (!write_text_file(out / (stem + ".csv"), results_csv(results)) || !write_text_file(out / (stem + ".json"), results_json(results, summary).dump(2)) ||
+      !write_text_file(out / (stem == "results" ? "summary.md" : stem + "_summary.md"), markdown)) {
     std::cerr << "agarre-campaign: cannot write the results in " << out << "\n";
     return 1;
   }

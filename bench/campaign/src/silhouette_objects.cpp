@@ -4,11 +4,12 @@
 #include <cmath>
 #include <optional>
 #include <cctype>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "agarre/campaign/text_file.hpp"
+#include "agarre/mission/report_page.hpp"
 #include "agarre/sim/object_file.hpp"
 
 namespace agarre::campaign {
@@ -32,36 +33,18 @@ std::string object_name(const fs::path& image) {
   return name.empty() ? "silhouette" : name;
 }
 
-std::string xml_attribute(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string object_xml(const std::string& name, const fs::path& image, const SilhouetteRule& rule) {
   std::ostringstream x;
-  x << "<!-- Written by agarre-campaign --silhouettes from " << xml_attribute(image.filename().string())
-    << " (docs/campaign.md, \"Any silhouette as an object\"). -->\n"
-    << "<object name=\"" << name << "\" description=\"the silhouette " << xml_attribute(image.filename().string())
+  // No file name in the comment: a "--" in it would end the comment early.
+  x << "<!-- Written by agarre-campaign from a silhouette image (docs/campaign.md, \"Any silhouette as an "
+       "object\"). -->\n"
+    << "<object name=\"" << name << "\" description=\"the silhouette " << mission::html_escape(image.filename().string())
     << "\" thickness_m=\"" << rule.thickness_m << "\" density_kg_m3=\"" << rule.density_kg_m3 << "\" friction=\""
     << rule.friction << "\">\n"
-    << "  <silhouette file=\"" << xml_attribute(image.string()) << "\" width_m=\"" << rule.longest_side_m
+    << "  <silhouette file=\"" << mission::html_escape(image.string()) << "\" width_m=\"" << rule.longest_side_m
     << "\" simplify_px=\"" << rule.simplify_px << "\"/>\n"
     << "</object>\n";
   return x.str();
-}
-
-bool write_file(const fs::path& file, const std::string& text) {
-  std::ofstream stream(file);
-  stream << text;
-  return static_cast<bool>(stream);
 }
 
 // Writes the object at the rule's longest side, or smaller when that makes it too wide for the
@@ -69,7 +52,7 @@ bool write_file(const fs::path& file, const std::string& text) {
 std::optional<double> write_and_check(const fs::path& file, const std::string& name, const fs::path& image,
                                       SilhouetteRule rule, std::string& why) {
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (!write_file(file, object_xml(name, image, rule))) throw std::runtime_error("cannot write " + file.string());
+    if (!write_text_file(file, object_xml(name, image, rule))) throw std::runtime_error("cannot write " + file.string());
     const sim::ObjectLoad load = sim::load_object_file(file);
     if (!load.model) {
       why = load.errors.empty() ? "it does not load" : load.errors.front();

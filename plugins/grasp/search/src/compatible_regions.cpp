@@ -38,9 +38,12 @@ void compatible_pairs(const vision::ObjectDescription& object, std::span<const G
   // The regions by the angle of their normal: the partners of a region lie in the window of
   // angles opposite its own, found by binary search, instead of trying every pair. The window is
   // a little wider than condition 1, which is then tested exactly as before.
+  std::vector<double> angle(static_cast<std::size_t>(count));
   std::vector<std::pair<double, int>> by_angle(static_cast<std::size_t>(count));
-  for (int r = 0; r < count; ++r)
-    by_angle[static_cast<std::size_t>(r)] = {std::atan2(regions[r].inward_normal.y, regions[r].inward_normal.x), r};
+  for (int r = 0; r < count; ++r) {
+    angle[r] = std::atan2(regions[r].inward_normal.y, regions[r].inward_normal.x);
+    by_angle[static_cast<std::size_t>(r)] = {angle[r], r};
+  }
   std::sort(by_angle.begin(), by_angle.end());
   const double half_window = 2.0 * beta_deg * std::numbers::pi / 180.0 + 1e-6;
   const std::size_t first_pair = out.size();
@@ -63,7 +66,7 @@ void compatible_pairs(const vision::ObjectDescription& object, std::span<const G
     out.push_back({a, b, type});
   };
   for (int a = 0; a < count; ++a) {
-    const double opposite = std::atan2(regions[a].inward_normal.y, regions[a].inward_normal.x) + std::numbers::pi;
+    const double opposite = angle[a] + std::numbers::pi;
     // The window [opposite - w, opposite + w], in up to two pieces of (-pi, pi].
     for (const double shift : {-2.0 * std::numbers::pi, 0.0, 2.0 * std::numbers::pi}) {
       const double low = opposite - half_window + shift, high = opposite + half_window + shift;
