@@ -64,6 +64,11 @@ if(TARGET agarre::sim_world AND TARGET agarre_mission AND NOT TARGET agarre::cam
   add_subdirectory(campaign)
 endif()
 
+# The fault campaign (issue 17): else added by tests/faults.
+if(TARGET agarre_mission AND TARGET agarre_test AND TARGET agarre::campaign_core AND NOT TARGET agarre::fault_campaign_core)
+  add_subdirectory(faults)
+endif()
+
 # Grasp trials for the learned quality (issue 24): else added by tests/grasp_trials.
 if(TARGET agarre::sim_world AND TARGET agarre::grasp_search AND NOT TARGET agarre::grasp_trials)
   add_subdirectory(grasp_trials)

@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(demo)
+add_subdirectory(test)  # fault injection (docs/reliability.md)
 add_subdirectory(sequencing)  # thesis §7.3: the mission sequencer and the behavior arbiter
 # The vision package needs more of OpenCV (videoio, highgui) than the framework; it can be
 # left out with -DAGARRE_WITH_VISION=OFF on a machine without them.

@@ -79,7 +79,8 @@
     <event name="opened" signal="mission/reopen:finished"/>
     <event name="retreated" signal="mission/retreat:finished"/>
     <event name="stopped" signal="mission/halt:finished"/>
-    <event name="fault" signal="mission/guard:outside_workspace"/>
+    <!-- any component's failed step (an exception, a step past its deadline) and the guard's workspace stop -->
+    <event name="fault" signal="*:failed mission/guard:outside_workspace"/>
   </sequencer>
 
   <component id="series" type="mission.csv_log">

@@ -24,11 +24,18 @@
 namespace agarre::cli {
 namespace {
 
-std::atomic<Executor*> g_running{nullptr};
 
+std::atomic<int> g_interrupts{0};
+
+// Async-signal-safe: a counter only; the cycle callback turns it into a stop after the current
+// cycle. A second signal while a long step runs ends the process at once (the files of the
+// run are then left marked incomplete, docs/cli.md).
 extern "C" void on_interrupt(int) {
-  // Only an atomic flag is touched here; the executor stops after the current cycle.
-  if (Executor* e = g_running.load()) e->request_stop("interrupted");
+  if (g_interrupts.fetch_add(1) >= 1) {
+    static constexpr char msg[] = "\nagarre: interrupted again: stopping now, without finishing the cycle\n";
+    [[maybe_unused]] const auto n = ::write(2, msg, sizeof msg - 1);
+    ::_exit(exit_interrupted);
+  }
 }
 
 void setup_logging(const CommonOptions& c) {
@@ -262,12 +269,13 @@ int run_command(const CommonOptions& common, const RunOptions& given) {
   }
 
   if (hot_swap) exec.set_idle_work([&] { hot_swap->apply_pending(); });
-  g_running.store(&exec);
   std::signal(SIGINT, on_interrupt);
   std::signal(SIGTERM, on_interrupt);
   auto last = std::chrono::steady_clock::now();
   const auto t0 = last;
+  g_interrupts.store(0);
   const RunResult r = exec.run([&](const CycleReport& rep) {
+    if (g_interrupts.load() > 0) exec.request_stop("interrupted");
     if (opts.quiet) return;
     const auto now = std::chrono::steady_clock::now();
     if (now - last < std::chrono::seconds(1)) return;
@@ -277,7 +285,6 @@ int run_command(const CommonOptions& common, const RunOptions& given) {
     for (const auto& v : shown) extra += "  " + shown_text(v);
     spdlog::info("cycle {}{}  task time {:.2f} s  step {:.3f} ms{}", rep.cycle + 1, total, rep.time_s, rep.compute_s * 1e3, extra);
   });
-  g_running.store(nullptr);
   if (hot_swap) hot_swap->close();  // before the control thread is joined: it may be waiting on a reply
   control.stop();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -305,8 +312,10 @@ int run_command(const CommonOptions& common, const RunOptions& given) {
     }
     if (write_out(opts.report_file, j.dump(2) + "\n") != exit_ok) return exit_run_failed;
   }
-  // A mission's failure is the run's failure.
+  // A mission's failure is the run's failure; one that did not end is not a success either.
+  if (r.stop_reason == "interrupted") return exit_interrupted;
   if (r.sequencer && r.sequencer->outcome == "failed") return exit_run_failed;
+  if (r.sequencer && r.sequencer->outcome == "unfinished") return exit_unfinished;
   return r.ok() ? exit_ok : exit_run_failed;
 }
 

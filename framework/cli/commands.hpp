@@ -12,6 +12,8 @@ enum ExitCode : int {
   exit_usage = 2,          // bad command line
   exit_invalid_task = 3,   // the task or composite files have errors (nothing ran)
   exit_not_found = 4,      // describe: no such component type or file
+  exit_unfinished = 5,     // a sequenced run ended before its sequencer reached a final state
+  exit_interrupted = 130,  // SIGINT or SIGTERM (128 + SIGINT, as shells report it)
 };
 
 struct CommonOptions {

@@ -23,6 +23,11 @@ class Arm final : public SimComponent {
     declare_parameter("max_angular_radps", max_angular_, 1.5, "Commands turning faster than this are scaled down")
         .range(0.0, 50.0)
         .units("rad/s");
+    declare_parameter("command_timeout_s", command_timeout_s_, 0.2,
+                      "A command older than this (its stamp, e.g. a stale value repeated) is not followed: the arm stands "
+                      "still, as a real arm controller stops when its commands stop coming; 0: no timeout")
+        .range(0.0, 60.0)
+        .units("s");
   }
 
   void step(const StepContext& ctx) override {
@@ -30,7 +35,15 @@ class Arm final : public SimComponent {
     if (!w) return;
     std::string status = "ok";
     EndEffectorScrew screw;
-    if (const std::vector<double>* v = velocity_.get()) {
+    const std::vector<double>* v = velocity_.get();
+    if (v && command_timeout_s_ > 0 && ctx.time_s() - velocity_.stamp().time_s > command_timeout_s_ + 1e-9) {
+      status = "command_timeout: the command is " + std::to_string(ctx.time_s() - velocity_.stamp().time_s) +
+               " s old (command_timeout_s " + std::to_string(command_timeout_s_) + "); standing still";
+      v = nullptr;
+    } else if (!v) {
+      status = "no_command";
+    }
+    if (v) {
       if (v->size() == 4) {
         screw.linear_m_s = {(*v)[0], (*v)[1], (*v)[2]};
         screw.angular_rad_s = {0.0, 0.0, (*v)[3]};
@@ -47,9 +60,10 @@ class Arm final : public SimComponent {
         screw = {};
         status = "bad_command: non-finite velocity; holding still";
       }
-    } else {
-      status = "no_command";
     }
+    // A refused command is the arm's failure, as a real arm's driver reports an error: the
+    // sequencer's '*:failed' binding sees it (the arm stands still either way).
+    if (status.rfind("bad_command", 0) == 0 || status.rfind("command_timeout", 0) == 0) ctx.raise(signal::failed, status);
     limit(screw, status);
     w->command_screw(screw);
 
@@ -97,9 +111,9 @@ class Arm final : public SimComponent {
   Output<std::vector<double>>& joint_velocities_ =
       declare_output<std::vector<double>>("joint_velocities", "Arm joint velocities [rad/s] (empty for the floating gripper)");
   Output<std::string>& status_ = declare_output<std::string>(
-      "status", "ok, no_command, limited, saturated, damped, joint_limit or bad_command, then ': ' and a sentence");
+      "status", "ok, no_command, command_timeout, limited, saturated, damped, joint_limit or bad_command, then ': ' and a sentence");
 
-  double max_linear_ = 0.25, max_angular_ = 1.5;
+  double max_linear_ = 0.25, max_angular_ = 1.5, command_timeout_s_ = 0.2;
 };
 
 }  // namespace agarre::sim

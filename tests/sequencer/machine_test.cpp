@@ -86,7 +86,7 @@ TEST_CASE("max_retries = 0 gives up at the first slip", "[machine]") {
   CHECK(drive(m, {E::positioned, E::converged, E::grasped, E::slipped}) == "grasp_approach final_close lift_verify safe_stop");
 }
 
-TEST_CASE("a timeout or a fault in any state of the mission goes to safe_stop, then failed", "[machine]") {
+TEST_CASE("a timeout or a fault in any state of the mission goes to safe_stop, then failed when it stops or times out", "[machine]") {
   for (S s : {S::pre_position, S::grasp_approach, S::final_close, S::lift_verify, S::re_acquire, S::re_position, S::reopen,
               S::retreat}) {
     for (E e : {E::timeout, E::fault}) {
@@ -98,7 +98,7 @@ TEST_CASE("a timeout or a fault in any state of the mission goes to safe_stop, t
       CHECK(m.process(e));
       CHECK(m.state() == S::safe_stop);
       CHECK(m.reason() == "'" + std::string(name(e)) + "' in " + name(s));
-      for (E end : {E::stopped, E::timeout, E::fault}) {
+      for (E end : {E::stopped, E::timeout}) {
         GraspMissionMachine again({});
         again.start();
         for (E step : path_to(s)) again.process(step);
@@ -106,6 +106,11 @@ TEST_CASE("a timeout or a fault in any state of the mission goes to safe_stop, t
         CHECK(again.process(end));
         CHECK(again.state() == S::failed);
       }
+      // A fault inside the safe stop (the same failure, persisting) does not end it, nor
+      // change the reason.
+      CHECK_FALSE(m.process(E::fault));
+      CHECK(m.state() == S::safe_stop);
+      CHECK(m.reason() == "'" + std::string(name(e)) + "' in " + name(s));
     }
   }
 }

@@ -25,7 +25,7 @@ namespace {
 // Outputs whose type is fixed at configure time must have one once configure() succeeded.
 void check_dynamic_outputs_typed(const Component& c) {
   for (const auto& out : c.outputs())
-    if (out->is_dynamic())
+    if (out->is_dynamic() && static_cast<const DynamicOutput&>(*out).follows().empty())  // pass-throughs are typed when wired
       CONTRACT_CHECK(!static_cast<const DynamicOutput&>(*out).declared_type().is_any(),
                      "configure() succeeded but declared no type for output '" + out->name() +
                          "', which is fixed at configure time");

@@ -47,11 +47,16 @@ class RawSlot final : public SlotBase {
     const auto* p = r.take(n);
     bytes_.assign(p, p + n);
   }
+  // From a slot of any class with this type tag (a pass-through copies its input's slot here):
+  // through the other's encoding, which for a RawSlot is its bytes.
   void copy_from(const SlotBase& other) override {
-    const auto& o = static_cast<const RawSlot&>(other);
-    bytes_ = o.bytes_;
-    if (o.present())
-      mark_present(o.stamp());
+    bytes_.clear();
+    if (other.serializable()) {
+      ByteWriter w(bytes_);
+      other.serialize(w);
+    }
+    if (other.present())
+      mark_present(other.stamp());
     else
       clear();
   }
@@ -108,6 +113,7 @@ Harness::Harness(PluginHost& host, const std::string& type, const std::vector<Se
   for (const auto& o : c->outputs()) {
     if (!o->is_dynamic()) continue;
     auto& d = static_cast<DynamicOutput&>(*o);
+    if (!d.follows().empty()) continue;  // typed from its input when the task is wired, below
     if (d.declared_type().is_any())
       throw HarnessError("output '" + o->name() +
                          "' is fixed at configure time, but configure() declared no type for it");
@@ -132,6 +138,11 @@ Harness::Harness(PluginHost& host, const std::string& type, const std::vector<Se
   Diagnostics diags;
   task_ = Task::assemble(std::move(nodes), std::move(edges), ts, diags);
   if (!task_) throw HarnessError("the one-component task around it was refused:\n" + diags.str());
+  for (const auto& o : component().outputs()) {
+    if (!o->is_dynamic() || o->slot()) continue;
+    auto& d = static_cast<DynamicOutput&>(*o);
+    if (!d.declared_type().is_any()) d.adopt_slot(std::make_unique<RawSlot>(d.declared_type()));
+  }
   executor_ = std::make_unique<Executor>(*task_);
 }
 

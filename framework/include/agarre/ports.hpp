@@ -168,6 +168,10 @@ class DynamicOutput final : public OutputBase {
     declared_name_ = std::move(name);
     declared_ = TypeTag{declared_name_, version, size};
   }
+  // Component side, in the constructor: the output carries the type of whatever feeds input
+  // `input` (a pass-through: fault injector, probe); the task declares it when wiring.
+  void follow_type_of(std::string input) { follows_ = std::move(input); }
+  const std::string& follows() const { return follows_; }
   // The declared type, or kAnyType before configure() declared one.
   const TypeTag& declared_type() const { return declared_; }
   // Executor side: installs the slot made by the first consumer.
@@ -186,6 +190,7 @@ class DynamicOutput final : public OutputBase {
   std::unique_ptr<SlotBase> slot_;
   std::string declared_name_;
   TypeTag declared_ = kAnyType;
+  std::string follows_;
 };
 
 }  // namespace agarre

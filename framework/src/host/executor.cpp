@@ -1,7 +1,10 @@
 #include "agarre/host/executor.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <thread>
+
+#include "agarre/log.hpp"
 
 #include "dag_runner.hpp"
 
@@ -23,6 +26,12 @@ class Executor::NodeSink final : public SignalSink {
 
 namespace {
 
+std::string seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", s);
+  return text;
+}
+
 // For each node, the nodes that read its outputs without delay, each once.
 std::vector<std::vector<std::size_t>> undelayed_successors(const Task& task) {
   std::vector<std::vector<std::size_t>> next(task.nodes().size());
@@ -40,6 +49,8 @@ Executor::Executor(Task& task) : task_(task) {
   for (const auto& n : task_.nodes()) sinks_.push_back(std::make_unique<NodeSink>(n.path));
   failure_counts_.assign(task_.nodes().size(), 0);
   active_.assign(task_.nodes().size(), 1);
+  step_began_ns_ = std::make_unique<std::atomic<std::int64_t>[]>(task_.nodes().size());
+  hang_logged_ns_.assign(task_.nodes().size(), 0);
   if (task_.sequencer()) sequencer_ = std::make_unique<SequencerRun>(*task_.sequencer());
   const unsigned threads = task_.settings().threads;
   std::size_t widest = 0;
@@ -111,12 +122,38 @@ void Executor::step_node(std::size_t i, const StepContext& base) {
     ++failure_counts_[i];
     failures_.push_back({task_.nodes()[i].path, cycle_, std::move(what)});
   };
+  using clock = std::chrono::steady_clock;
+  const auto began = clock::now();
+  step_began_ns_[i].store(std::chrono::duration_cast<std::chrono::nanoseconds>(began.time_since_epoch()).count());
   try {
     c.step(ctx);
   } catch (const std::exception& e) {
     fail(e.what());
   } catch (...) {
     fail("non-standard exception");
+  }
+  step_began_ns_[i].store(0);
+  // A step that returns past its deadline fails too: its outputs are late, so they are dropped.
+  const double deadline = task_.settings().step_deadline_s;
+  if (const double took = std::chrono::duration<double>(clock::now() - began).count(); deadline > 0 && took > deadline)
+    fail("overran its deadline: the step took " + seconds(took) + " s (deadline " + seconds(deadline) + " s, <executor step_deadline>)");
+}
+
+void Executor::watch_steps() {
+  using namespace std::chrono;
+  const double deadline = task_.settings().step_deadline_s;
+  const auto poll = duration<double>(std::clamp(deadline / 4.0, 0.01, 0.25));
+  std::unique_lock lock(watchdog_mutex_);
+  while (!watchdog_cv_.wait_for(lock, poll, [this] { return watchdog_stop_; })) {
+    const std::int64_t now = duration_cast<nanoseconds>(steady_clock::now().time_since_epoch()).count();
+    for (std::size_t i = 0; i < task_.nodes().size(); ++i) {
+      const std::int64_t began = step_began_ns_[i].load();
+      if (began == 0 || began == hang_logged_ns_[i] || static_cast<double>(now - began) * 1e-9 <= deadline) continue;
+      hang_logged_ns_[i] = began;  // once per hung step
+      log_message(LogLevel::error, task_.nodes()[i].path,
+                  "watchdog: the step has been running for " + seconds(static_cast<double>(now - began) * 1e-9) +
+                      " s, past its deadline of " + seconds(deadline) + " s (hung?); it fails when it returns");
+    }
   }
 }
 
@@ -246,6 +283,11 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
   compute.reserve(kTimingWindow);
   double max_compute = 0.0;
   const ClockSource* sim = s.clock == ClockMode::lockstep ? task_.nodes()[s.clock_source].component->clock_source() : nullptr;
+  std::thread watchdog;
+  if (s.step_deadline_s > 0) {
+    watchdog_stop_ = false;
+    watchdog = std::thread([this] { watch_steps(); });
+  }
   while (!stop_requested_.load()) {
     if (s.cycles && cycle_ >= *s.cycles) {
       request_stop("cycles");
@@ -281,6 +323,14 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
       }
     }
     if (on_cycle) on_cycle(rep);
+  }
+  if (watchdog.joinable()) {
+    {
+      std::lock_guard lock(watchdog_mutex_);
+      watchdog_stop_ = true;
+    }
+    watchdog_cv_.notify_one();
+    watchdog.join();
   }
   stop();
   result.cycles = cycle_;

@@ -157,7 +157,7 @@ std::unique_ptr<Task> Task::build(const TaskDef& def, PluginHost& host, const st
   apply_overrides(g, overrides, diags);
   check_parameter_mappings(g, host, diags);
   std::unique_ptr<Task> task(new Task());
-  task->settings_ = TaskSettings{def.name, def.clock, def.period_s, 0, def.cycles, def.duration_s, def.threads, def.on_error};
+  task->settings_ = TaskSettings{def.name, def.clock, def.period_s, 0, def.cycles, def.duration_s, def.threads, def.on_error, def.step_deadline_s};
   task->nodes_.resize(g.nodes.size());
   bool all_made = true;
   for (std::size_t i = 0; i < g.nodes.size(); ++i) all_made &= instantiate(g.nodes[i], host, task->nodes_[i], diags);
@@ -198,8 +198,31 @@ std::unique_ptr<Task> Task::assemble(std::vector<TaskNode> nodes, std::vector<Fl
   return task;
 }
 
+// Pass-through outputs take the type of what feeds the input they follow. A chain of them
+// (two faults on one connection) resolves one link per round.
+void Task::resolve_following_outputs() {
+  for (std::size_t round = 0; round < nodes_.size(); ++round) {
+    bool changed = false;
+    for (const auto& e : edges_) {
+      if (!nodes_[e.to].component || !nodes_[e.from].component) continue;
+      const OutputBase* src = nodes_[e.from].component->find_output(e.from_port);
+      if (!src || output_type(*src).is_any()) continue;
+      for (const auto& o : nodes_[e.to].component->outputs()) {
+        if (!o->is_dynamic()) continue;
+        auto& d = static_cast<DynamicOutput&>(*o);
+        if (d.follows() != e.to_port || !d.declared_type().is_any()) continue;
+        const TypeTag t = output_type(*src);
+        d.declare_type(std::string(t.name), t.version, t.size);
+        changed = true;
+      }
+    }
+    if (!changed) return;
+  }
+}
+
 bool Task::wire(Diagnostics& diags, const FlatGraph* flat) {
   bool ok = true;
+  resolve_following_outputs();
   std::vector<std::vector<const FlatEdge*>> into(nodes_.size());
   // Inputs some connection names: when that connection is wrong it is reported itself, and
   // "not connected" would only repeat it.
@@ -233,7 +256,10 @@ bool Task::wire(Diagnostics& diags, const FlatGraph* flat) {
     into[e.to].push_back(&e);
     const TypeTag from_type = output_type(*out);
     if (out->is_dynamic() && from_type.is_any()) {
-      diags.error(e.where, "output '" + e.from_port + "' of " + describe(src) + " has no type: its configure() did not declare one");
+      const std::string& follows = static_cast<const DynamicOutput&>(*out).follows();
+      diags.error(e.where, "output '" + e.from_port + "' of " + describe(src) + " has no type: " +
+                               (follows.empty() ? std::string("its configure() did not declare one")
+                                                : "it passes on what input '" + follows + "' reads, and that input is not connected"));
       ok = false;
       continue;
     }
@@ -429,8 +455,13 @@ ComponentHandle Task::commit_replacement(std::size_t index, ComponentHandle repl
   }
   for (const auto& o : old.outputs()) {
     OutputBase* nout = replacement->find_output(o->name());
-    if (nout->is_dynamic() && !nout->slot() && o->is_dynamic())
-      static_cast<DynamicOutput*>(nout)->adopt_slot(static_cast<DynamicOutput&>(*o).release_slot());
+    if (nout->is_dynamic() && !nout->slot() && o->is_dynamic()) {
+      auto& n = static_cast<DynamicOutput&>(*nout);
+      auto& d = static_cast<DynamicOutput&>(*o);
+      if (n.declared_type().is_any() && !n.follows().empty())  // a pass-through keeps the type it was wired with
+        n.declare_type(std::string(d.declared_type().name), d.declared_type().version, d.declared_type().size);
+      n.adopt_slot(d.release_slot());
+    }
   }
   for (const auto& e : edges_) {
     if (e.from != index) continue;

@@ -354,7 +354,11 @@ class Reader {
           else diags_.error(at(file, e), "duration must be a positive number of seconds, got '" + std::string(d) + "'");
         }
       } else if (n == "executor") {
-        check_attributes(e, file, {"threads", "on_error"});
+        check_attributes(e, file, {"threads", "on_error", "step_deadline"});
+        if (const char* d = e->Attribute("step_deadline")) {
+          if (const auto v = number(d); v && *v >= 0 && *v <= 3600) task.step_deadline_s = *v;
+          else diags_.error(at(file, e), "step_deadline must be a number of seconds from 0 (none) to 3600, got '" + std::string(d) + "'");
+        }
         if (const char* t = e->Attribute("threads")) {
           if (const auto v = whole_number(t); v && *v >= 1 && *v <= 64) task.threads = static_cast<unsigned>(*v);
           else diags_.error(at(file, e), "threads must be a whole number from 1 to 64, got '" + std::string(t) + "'");
@@ -364,6 +368,18 @@ class Reader {
           if (s == "continue") task.on_error = ErrorPolicy::continue_run;
           else if (s == "stop") task.on_error = ErrorPolicy::stop_run;
           else diags_.error(at(file, e), "on_error must be 'continue' or 'stop', got '" + std::string(s) + "'");
+        }
+      } else if (n == "splice") {
+        check_attributes(e, file, {"output", "through", "in", "out"});
+        auto output = required(e, file, "output");
+        auto through = required(e, file, "through");
+        if (!output || !through) continue;
+        const auto where = at(file, e);
+        if (auto ep = endpoint(*output, where, "output")) {
+          SpliceDecl sp{*ep, *through, "in", "out", where};
+          if (const char* in = e->Attribute("in")) sp.in_port = in;
+          if (const char* out = e->Attribute("out")) sp.out_port = out;
+          task.splices.push_back(std::move(sp));
         }
       } else if (n == "sequencer") {
         if (task.sequencer) {
@@ -375,7 +391,7 @@ class Reader {
       } else {
         // A near miss of <sequencer> gets its hint; the list stays the graph and settings elements
         // (tests/xml/cases/unknown_element.xml pins its text).
-        const std::vector<std::string> listed{"plugins", "clock", "run", "executor", "component", "composite", "connect"};
+        const std::vector<std::string> listed{"plugins", "clock", "run", "executor", "component", "composite", "connect", "splice"};
         std::string hint = did_you_mean(std::string(n), {"sequencer"});
         if (hint.empty()) hint = hint_or_list(std::string(n), listed, "elements");
         diags_.error(at(file, e), "unknown element <" + std::string(n) + "> in a task", hint);

@@ -1,6 +1,6 @@
 <!-- Misspelt and unknown elements in a task, and a misspelt <param> inside a component.
      expect: 8: unknown element <compnent> in a task (did you mean 'component'?)
-     expect: 9: unknown element <sensor> in a task (valid elements: plugins, clock, run, executor, component, composite, connect)
+     expect: 9: unknown element <sensor> in a task (valid elements: plugins, clock, run, executor, component, composite, connect, splice)
      expect: 11: unexpected <parm> inside <component> (did you mean <param>?)
      expect: 12: unexpected <value> inside <component> (only <param name="..." value="..."/> is allowed here)
 -->

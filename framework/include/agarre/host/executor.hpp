@@ -102,6 +102,7 @@ class Executor {
  private:
   class NodeSink;
   void step_node(std::size_t i, const StepContext& base);
+  void watch_steps();  // the watchdog thread's loop (run() starts it when there is a deadline)
   void finish_cycle();
   void apply_sequencer_mask();
 
@@ -127,6 +128,12 @@ class Executor {
   std::mutex stop_mutex_;
   std::vector<char> active_;  // per node; char, not vector<bool>: worker threads read it
   std::unique_ptr<SequencerRun> sequencer_;
+  // When each node's step began (steady clock, ns; 0 while not stepping): the watchdog reads it.
+  std::unique_ptr<std::atomic<std::int64_t>[]> step_began_ns_;
+  std::vector<std::int64_t> hang_logged_ns_;  // the step start the watchdog last logged, per node (its thread only)
+  std::mutex watchdog_mutex_;
+  std::condition_variable watchdog_cv_;
+  bool watchdog_stop_ = false;
 };
 
 }  // namespace agarre

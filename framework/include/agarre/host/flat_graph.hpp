@@ -49,6 +49,12 @@ struct FlatGraph {
   std::size_t find_node(std::string_view path) const;  // nodes.size() when absent
 };
 
+// Limits checked before a task is expanded (docs/task-xml.md#limits): a few small files that
+// each include the next twice would otherwise expand to millions of components.
+inline constexpr std::size_t kMaxExpandedComponents = 20000;
+inline constexpr std::size_t kMaxCompositeDepth = 32;
+
+// Expands every composite, then applies the task's <splice> elements.
 FlatGraph flatten(const TaskDef& task, Diagnostics& diags);
 
 // "--set path.param=value": `path` is a node path or a composite path (exported parameter).

@@ -30,6 +30,9 @@ struct TaskSettings {
   std::optional<double> duration_s;
   unsigned threads = 1;
   ErrorPolicy on_error = ErrorPolicy::continue_run;
+  // Wall time a component's step may take: a longer one fails with "overran its deadline" and
+  // its outputs are dropped; a step still running past it is logged while it runs. 0: none.
+  double step_deadline_s = 1.0;
 };
 
 class Task {
@@ -82,6 +85,7 @@ class Task {
   Task() = default;
   // `flat`, when the task comes from XML, lets errors name composites and connections as written.
   bool wire(Diagnostics& diags, const FlatGraph* flat = nullptr);
+  void resolve_following_outputs();
   bool schedule(Diagnostics& diags);
   void report_cycles(Diagnostics& diags) const;
 

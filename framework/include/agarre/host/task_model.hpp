@@ -119,6 +119,17 @@ struct SequencerDecl {
   SourceLocation where;
 };
 
+// <splice output="path.port" through="id"/> (docs/task-xml.md#splice): every consumer of a
+// node's output reads the task-level component `through` instead, which reads the output. A
+// fault injector or a probe goes into any connection, even inside behaviors, by XML alone.
+struct SpliceDecl {
+  Endpoint output;           // node path and output port, e.g. mission/approach/law.velocity
+  std::string through;       // a task-level component id
+  std::string in_port = "in";
+  std::string out_port = "out";
+  SourceLocation where;
+};
+
 enum class ClockMode { wall, free, lockstep };
 enum class ErrorPolicy { continue_run, stop_run };
 
@@ -135,7 +146,9 @@ struct TaskDef : GraphDef {
   std::optional<double> duration_s;
   unsigned threads = 1;
   ErrorPolicy on_error = ErrorPolicy::continue_run;
+  double step_deadline_s = 1.0;  // a step that takes longer fails (the executor's watchdog)
   std::optional<SequencerDecl> sequencer;  // at most one per task
+  std::vector<SpliceDecl> splices;
 };
 
 }  // namespace agarre

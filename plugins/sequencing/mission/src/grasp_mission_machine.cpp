@@ -224,8 +224,11 @@ struct Machine_ : msm::front::state_machine_def<Machine_> {
     Row< Mission::exit_pt<Mission_::Done>,   MissionDone, Succeeded, none, none >,
     Row< Mission::exit_pt<Mission_::GiveUp>, GaveUp,      SafeStop,  none, none >,
     Row< SafeStop,                      Stopped,     Failed,    none,       none >,
-    Row< SafeStop,                      Timeout,     Failed,    none,       none >,
-    Row< SafeStop,                      Fault,       Failed,    none,       none >
+    Row< SafeStop,                      Timeout,     Failed,    none,       none >
+    // A fault in safe_stop does not end it: the failure that led here usually persists (a
+    // component that throws every cycle), and ending the stop early would leave the arm moving
+    // and the gripper in whatever state it was. The stop ends when it has stopped, or on its
+    // timeout; the reason stays the first fault's.
   > {};
   // clang-format on
 
