@@ -248,7 +248,7 @@ int run_command(const CommonOptions& common, const RunOptions& given) {
   std::shared_ptr<HotSwap> hot_swap;  // shared with the console thread, which may outlive the run
   ControlServer control;
   if (!opts.control_socket.empty() || opts.console || opts.watch_period_s > 0.0) {
-    hot_swap = std::make_shared<HotSwap>(*task, exec, host, HotSwapOptions{opts.task_file, overrides, opts.watch_period_s});
+    hot_swap = std::make_shared<HotSwap>(*task, exec, host, HotSwapOptions{opts.task_file, overrides, opts.watch_period_s, opts.allow_safety_changes});
     if (opts.watch_period_s > 0.0)
       spdlog::info("watching the plugin libraries in use and the task's files every {} s", opts.watch_period_s);
   }

@@ -37,6 +37,7 @@ struct RunOptions {
   std::string control_socket;
   bool console = false;
   double watch_period_s = 0.0;
+  bool allow_safety_changes = false;  // hot swap may change safety components (development only)
 };
 
 struct CtlOptions {

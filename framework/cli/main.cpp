@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--control", run.control_socket,
                       "Serve control commands on this Unix socket ('auto': <runtime folder>/<task>-<pid>.sock)");
   run_cmd->add_flag("--console", run.console, "Read control commands from standard input");
+  run_cmd->add_flag("--allow-safety-changes", run.allow_safety_changes,
+                    "Let hot swap change safety components (the guard) while the task runs: for development only");
   bool watch = false;
   double watch_period_s = 0.5;
   run_cmd->add_flag("--watch", watch, "Reload rebuilt plugin libraries and apply task-file changes while running");

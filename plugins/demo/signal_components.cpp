@@ -1,5 +1,6 @@
 // Scalar signal components: a ramp sensor, gain, sum, first-order low-pass and a
 // threshold monitor that raises signals, and a console actuator.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -41,6 +42,26 @@ class Gain final : public Component {
   Input<double>& in_ = declare_input<double>("in", "Value to scale");
   Output<double>& out_ = declare_output<double>("out", "gain * in");
   double gain_;
+};
+
+//           +---------+
+//   in ---->|  limit  |--> out     in clamped to [-limit, limit]
+//           +---------+
+// A safety component (a speed limiter stands for it): hot swap refuses live changes to it.
+class Limit final : public Component {
+ public:
+  Limit() {
+    declare_safety_component("it bounds the value sent on; a live change could loosen the bound");
+    declare_parameter("limit", limit_, 1.0, "Largest magnitude passed on").range(0.0, 1e6);
+  }
+  void step(const StepContext&) override {
+    if (const double* v = in_.get()) out_.set(std::clamp(*v, -limit_, limit_));
+  }
+
+ private:
+  Input<double>& in_ = declare_input<double>("in", "Value to bound");
+  Output<double>& out_ = declare_output<double>("out", "in clamped to [-limit, limit]");
+  double limit_;
 };
 
 //           +-------+
@@ -172,6 +193,7 @@ class Console final : public Component {
 
 AGARRE_COMPONENT(agarre::demo::Ramp, "demo.ramp", "Ramp-plus-sine signal source.")
 AGARRE_COMPONENT(agarre::demo::Gain, "demo.gain", "Multiplies a value by a constant gain.")
+AGARRE_COMPONENT(agarre::demo::Limit, "demo.limit", "Clamps a value to [-limit, limit]: a safety component that refuses live changes.")
 AGARRE_COMPONENT(agarre::demo::Sum, "demo.sum", "Adds two values (the second is optional).")
 AGARRE_COMPONENT(agarre::demo::LowPass, "demo.lowpass", "First-order low-pass filter with state hand-over.")
 AGARRE_COMPONENT(agarre::demo::Monitor, "demo.monitor", "Raises converged/done/lost signals from a value band.")

@@ -23,4 +23,5 @@ agarre_add_algorithm_library(agarre_sim_geometry ALIAS sim_geometry
   src/object_model.cpp
   src/object_file.cpp
   src/object_library.cpp
-  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs tinyxml2::tinyxml2)
+  PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs tinyxml2::tinyxml2
+  PRIVATE agarre::vision_image_file)

@@ -111,7 +111,7 @@ TEST_CASE("agarre-landmark refuses bad input with exit codes 1 and 2, naming the
   const std::string text = agarre::test::write_file(dir + "/notes.png", "not an image\n");
   r = run_tool("--left '" + text + "' --right '" + right + "' --border bottom -o '" + dir + "/x.xml'", dir);
   CHECK(r.exit_code == 2);
-  CHECK_THAT(r.output, Contains("--left '" + text + "': cannot be read as an image"));
+  CHECK_THAT(r.output, Contains("--left '" + text + "' is not an image OpenCV can decode"));
 
   r = run_tool(pair + "--border middle -o '" + dir + "/x.xml'", dir);
   CHECK(r.exit_code == 2);

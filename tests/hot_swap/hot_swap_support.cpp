@@ -63,7 +63,7 @@ Rig::Rig(const std::string& xml, RigOptions options) {
   INFO(started.message);
   REQUIRE(started.ok);
   swap_ = std::make_unique<HotSwap>(*task_, *executor_, *host_,
-                                    HotSwapOptions{options.task_file, {}, options.watch_period_s});
+                                    HotSwapOptions{options.task_file, {}, options.watch_period_s, options.allow_safety_changes});
 }
 
 Rig::~Rig() {

@@ -34,6 +34,7 @@ struct RigOptions {
   std::string task_file;                            // for `apply` and the watch of task files
   std::string task_path = "inline.xml";             // names the XML text in messages
   double watch_period_s = 0.0;
+  bool allow_safety_changes = false;
 };
 
 // A task built from XML text or a file, its executor (started) and the hot swap.

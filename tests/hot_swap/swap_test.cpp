@@ -211,3 +211,29 @@ TEST_CASE("status, help and log answer without being logged as swaps, stop asks 
   CHECK(cycles_run == 10);
   CHECK(rig.swap().records().back().request == "stop");
 }
+
+TEST_CASE("a safety component refuses swap and set while the task runs, unless the run allows it", "[swap][safety]") {
+  const std::string task = R"(<task name="safe"><clock mode="free" period="0.1"/>
+    <component id="source" type="demo.ramp"><param name="slope" value="10"/></component>
+    <component id="limit" type="demo.limit"><param name="limit" value="2"/></component>
+    <connect from="source.value" to="limit.in"/>
+  </task>)";
+  Rig rig(task);
+  for (int i = 0; i < 3; ++i) rig.cycle();
+  const Component* limit = rig.component("limit");
+  const std::string refusal =
+      "error: 'limit' (demo.limit) is a safety component and refuses live changes: it bounds the value sent on; a live "
+      "change could loosen the bound; stop the task to change it (or run with --allow-safety-changes, for development)";
+  CHECK(rig.command("set limit limit 100") == refusal);
+  CHECK(rig.command("swap limit demo.gain") == refusal);
+  CHECK(rig.component("limit") == limit);
+  rig.cycle();
+  CHECK(rig.value("limit", "out") <= 2.0);
+  CHECK(rig.command("set source slope 20") == "ok: source.slope = 20");  // the others still change
+
+  RigOptions allowed;
+  allowed.allow_safety_changes = true;
+  Rig dev(task, allowed);
+  dev.cycle();
+  CHECK(dev.command("set limit limit 100") == "ok: limit.limit = 100");
+}

@@ -38,7 +38,7 @@ std::string task_xml(const std::string& dir) {
   std::vector<std::string> commands(kCloseAtCycle, "open");
   commands.push_back("close");  // then absent: the gripper keeps closing
   write_string_recording(dir + "/gripper.agrec", commands);
-  return R"(<task name="sim components">
+  return R"(<task name="sim_components">
   <clock mode="lockstep" source="sim" period="0.04"/>
   <component id="sim" type="sim.world"><param name="scene" value=")" + scene_file(dir) + R"("/></component>
   <component id="head" type="sim.stereo_head"/>

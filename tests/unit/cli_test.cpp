@@ -38,6 +38,34 @@ TEST_CASE("agarre validate accepts the demo task and exits 0", "[cli]") {
   CHECK_THAT(r.output, Catch::Contains("valid (13 components, 11 connections"));
 }
 
+TEST_CASE("agarre validate writes nothing: no output folder is made, no file is probed", "[cli]") {
+  const auto dir = scratch_dir("cli_validate_writes");
+  const auto task = write_file(dir + "/writer.xml", R"(<task name="writer">
+  <component id="camera" type="demo.image_source"/>
+  <component id="frames" type="vision.frame_writer">
+    <param name="folder" value="${out}/frames"/>
+    <param name="video" value="${out}/video/run.avi"/>
+    <param name="window" value="off"/>
+  </component>
+  <connect from="camera.image" to="frames.image"/>
+</task>)");
+  const auto r = agarre_cli("validate " + task + " --set frames.folder=" + dir + "/made/frames --set frames.video=" + dir + "/video/run.avi");
+  INFO(r.output);
+  if (r.output.find("unknown component type 'vision.frame_writer'") != std::string::npos) return;  // a build without vision
+  CHECK(r.code == 0);
+  CHECK_FALSE(std::filesystem::exists(dir + "/made"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/video"));
+}
+
+TEST_CASE("a task name cannot hide a path: it names the output folder", "[cli]") {
+  const auto dir = scratch_dir("cli_task_name");
+  const auto task = write_file(dir + "/escape.xml", R"(<task name="../../../../tmp/x"><component id="src" type="demo.ramp"/></task>)");
+  const auto r = agarre_cli("validate " + task);
+  INFO(r.output);
+  CHECK(r.code == 3);
+  CHECK_THAT(r.output, Catch::Contains(task + ":1: error: invalid task name '../../../../tmp/x': it names the output folder out/<name>"));
+}
+
 TEST_CASE("agarre validate reports every error with file:line and exits 3", "[cli]") {
   const auto dir = scratch_dir("cli_invalid");
   const auto task = write_file(dir + "/bad.xml", R"(<task name="bad">

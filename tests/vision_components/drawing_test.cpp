@@ -318,8 +318,21 @@ TEST_CASE("the frame sink refuses bad options, naming the option and the path", 
   FrameSinkOptions options;
   options.window = WindowMode::off;
 
-  options.folder = "/proc/agarre";
+  // check() writes nothing (agarre validate): a folder under a file is refused from the path alone.
+  const std::string file = agarre::test::write_file(dir + "/a_file", "x");
+  options.folder = file + "/frames";
   auto problem = FrameSink::check(options);
+  REQUIRE(problem);
+  CHECK(problem->option == "folder");
+  CHECK(problem->message == "cannot create the frame folder '" + file + "/frames': '" + file + "' is not a folder");
+  CHECK_FALSE(std::filesystem::exists(dir + "/never"));
+  options.folder = dir + "/never/made";
+  CHECK_FALSE(FrameSink::check(options));
+  CHECK_FALSE(std::filesystem::exists(dir + "/never"));
+  // Only open() creates folders, and finds what only trying tells (/proc takes no folder, even for root).
+  options.folder = "/proc/agarre";
+  FrameSink trial;
+  problem = trial.open(options);
   REQUIRE(problem);
   CHECK(problem->option == "folder");
   CHECK_THAT(problem->message, Catch::StartsWith("cannot create the frame folder '/proc/agarre'"));
@@ -332,7 +345,7 @@ TEST_CASE("the frame sink refuses bad options, naming the option and the path", 
   CHECK(problem->message == "'" + dir + "/run.xyz' has the extension '.xyz': use .avi (MJPG) or .mp4 (mp4v)");
 
   options.video = "/proc/agarre/run.avi";
-  problem = FrameSink::check(options);
+  problem = trial.open(options);
   REQUIRE(problem);
   CHECK(problem->option == "video");
   CHECK_THAT(problem->message, Catch::StartsWith("cannot create the video folder '/proc/agarre'"));

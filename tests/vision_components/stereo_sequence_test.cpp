@@ -216,5 +216,14 @@ TEST_CASE("bad sequences are refused with the parameter and the file named", "[s
   std::filesystem::create_directories(dir + "/broken");
   std::ofstream(dir + "/broken/a.png") << "not a png";
   CHECK_THAT(SensorTask::refusal(sequence(dir + "/broken", "")),
-             Catch::Contains("parameter 'left': cannot decode '" + dir + "/broken/a.png' as an image"));
+             Catch::Contains("parameter 'left': '" + dir + "/broken/a.png' is not an image OpenCV can decode"));
+
+  // A decompression bomb: a valid PNG header declaring 30000 x 30000 pixels is refused from its
+  // header, before anything is decoded or allocated.
+  std::filesystem::create_directories(dir + "/bomb");
+  const unsigned char header[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
+                                  0, 0, 0x75, 0x30, 0, 0, 0x75, 0x30, 8, 0, 0, 0, 0};
+  std::ofstream(dir + "/bomb/a.png", std::ios::binary).write(reinterpret_cast<const char*>(header), sizeof header);
+  CHECK_THAT(SensorTask::refusal(sequence(dir + "/bomb", "")),
+             Catch::Contains("/bomb/a.png': its PNG header declares 30000 x 30000 pixels, more than the limit of 64000000 (refused before decoding)"));
 }

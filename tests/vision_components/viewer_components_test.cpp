@@ -87,10 +87,11 @@ TEST_CASE("a stereo viewer chain writes every n-th composite frame to PNGs, time
 TEST_CASE("frame_writer refuses unusable paths and an empty job, naming the parameter", "[viewers][bad input]") {
   const std::string dir = scratch_dir("viewer_bad");
   SECTION("a folder that cannot be created") {
-    auto loaded = load_text(viewer_task(param("folder", "/proc/agarre")));
+    const std::string file = write_file(dir + "/a_file", "x");
+    auto loaded = load_text(viewer_task(param("folder", file + "/frames")));
     CHECK_FALSE(loaded.task);
     CHECK_THAT(loaded.errors(), Catch::Contains("component 'writer' (vision.frame_writer) refused its configuration: "
-                                                "parameter 'folder': cannot create the frame folder '/proc/agarre'"));
+                                                "parameter 'folder': cannot create the frame folder '" + file + "/frames'"));
   }
   SECTION("a video with an extension that names no codec") {
     auto loaded = load_text(viewer_task(param("video", dir + "/pair.xyz")));

@@ -97,6 +97,10 @@ class Component {
   std::optional<ParamError> set_parameter(std::string_view name, const ParamValue& value);
   ParamValue parameter(std::string_view name) const;
 
+  // Not empty for a safety component: why its parameters and implementation may not change
+  // while a task runs (hot swap refuses it unless the run allows safety changes).
+  const std::string& safety_role() const { return safety_role_; }
+
   // Path of this instance in its task ("approach/law"); empty outside a task.
   const std::string& path() const { return path_; }
 
@@ -126,6 +130,9 @@ class Component {
   // type, double, std::string or std::vector<double>.
   template <class T>
   ParamSpec& declare_parameter(std::string name, T& target, T default_value, std::string doc);
+  // In the constructor of a component that keeps the robot safe (a guard, a limiter): live
+  // changes could loosen it while the arm moves, so the host refuses them. `why` says so.
+  void declare_safety_component(std::string why) { safety_role_ = std::move(why); }
   // Host log, prefixed with this component's path.
   void log(LogLevel level, std::string_view message) const { log_message(level, path_, message); }
 
@@ -154,6 +161,7 @@ class Component {
 
   Stamp now_{};
   std::string path_;
+  std::string safety_role_;
   std::vector<std::unique_ptr<InputBase>> inputs_;
   std::vector<std::unique_ptr<OutputBase>> outputs_;
   std::vector<BoundParam> params_;

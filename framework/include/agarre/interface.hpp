@@ -29,6 +29,8 @@ struct InterfaceInfo {
   std::vector<PortInfo> inputs;
   std::vector<PortInfo> outputs;
   std::vector<ParamSpec> parameters;
+  // Not empty for a safety component (a guard): why it refuses live changes (docs/reliability.md).
+  std::string safety;
 
   // The thesis's rule: the kind follows from the interfaces (§3.1.1).
   ComponentKind kind() const {

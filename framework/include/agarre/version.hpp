@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-#define AGARRE_PLUGIN_ABI_VERSION 1u
+#define AGARRE_PLUGIN_ABI_VERSION 2u  // 2: pass-through dynamic outputs, safety components
 #define AGARRE_PLUGIN_MAGIC 0x41475252u  // "AGRR"
 
 namespace agarre {

@@ -41,6 +41,7 @@ InterfaceInfo Component::interface_info() const {
   for (const auto& i : inputs_) info.inputs.push_back(port_info(*i));
   for (const auto& o : outputs_) info.outputs.push_back(port_info(*o));
   for (const auto& p : params_) info.parameters.push_back(p.spec);
+  info.safety = safety_role_;
   return info;
 }
 

@@ -188,10 +188,20 @@ std::string HotSwap::execute(const std::string& command, bool& ok) {
   return "unknown command '" + verb + "'; " + kHelp;
 }
 
+std::string HotSwap::safety_refusal(std::size_t node) const {
+  if (options_.allow_safety_changes) return {};
+  const auto& n = task_.nodes()[node];
+  const std::string& why = n.component->safety_role();
+  if (why.empty()) return {};
+  return "'" + n.path + "' (" + n.type + ") is a safety component and refuses live changes: " + why +
+         "; stop the task to change it (or run with --allow-safety-changes, for development)";
+}
+
 std::string HotSwap::swap_type(const std::vector<std::string>& words, bool& ok) {
   if (words.size() != 3) return "usage: swap <component> <type>";
   const std::size_t node = task_.find(words[1]);
   if (node == task_.nodes().size()) return "no component '" + words[1] + "' in the task (components: " + paths_of(task_) + ")";
+  if (auto why = safety_refusal(node); !why.empty()) return why;
   std::string error;
   ComponentHandle replacement = host_.create(words[2], error);
   if (!replacement) return error;
@@ -209,6 +219,7 @@ std::string HotSwap::set_parameter(const std::vector<std::string>& words, bool& 
   if (words.size() < 4) return "usage: set <component> <param> <value>";
   const std::size_t node = task_.find(words[1]);
   if (node == task_.nodes().size()) return "no component '" + words[1] + "' in the task (components: " + paths_of(task_) + ")";
+  if (auto why = safety_refusal(node); !why.empty()) return why;
   std::vector<std::string> rest(words.begin() + 3, words.end());
   const std::string value = joined(rest, " ");
   std::string error;
@@ -248,9 +259,14 @@ std::string HotSwap::reload_library(const std::string& name, bool& ok) {
     ComponentHandle instance;
   };
   std::vector<Change> changes;
+  std::vector<std::string> kept_safe;  // safety components stay on the build they started with
   for (std::size_t i = 0; i < task_.nodes().size(); ++i) {
     const ComponentType* old_type = host_.find(task_.nodes()[i].type);
     if (!old_type || old_type->library != staged.file) continue;
+    if (!safety_refusal(i).empty()) {
+      kept_safe.push_back(task_.nodes()[i].path + " (a safety component: no live changes)");
+      continue;
+    }
     std::string error;
     ComponentHandle instance = make_instance(*staged.find(task_.nodes()[i].type), error);
     if (!instance) return "'" + task_.nodes()[i].path + "': " + error + "; the running build stays";
@@ -260,7 +276,7 @@ std::string HotSwap::reload_library(const std::string& name, bool& ok) {
   }
   const fs::path staged_file = staged.file;
   host_.commit_library(std::move(staged));
-  std::vector<std::string> swapped, failed;
+  std::vector<std::string> swapped, failed = kept_safe;
   for (auto& c : changes) {
     if (auto why = executor_.replace(c.node, std::move(c.instance), {true, {}, true}))
       failed.push_back(task_.nodes()[c.node].path + " (" + *why + ")");
@@ -310,6 +326,7 @@ std::string HotSwap::apply_task_file(bool& ok) {
     if (after.type == before.type && effective_parameters(after) == effective_parameters(before)) continue;
     const std::size_t node = task_.find(after.path);
     if (node == task_.nodes().size()) return "component '" + after.path + "' is not in the running task";
+    if (auto why = safety_refusal(node); !why.empty()) return after.where.str() + ": " + why + "; nothing applied";
     std::string error;
     ComponentHandle instance = host_.create(after.type, error);
     if (!instance) return after.where.str() + ": '" + after.path + "': " + error + "; nothing applied";

@@ -62,6 +62,7 @@ std::string describe_text(const ComponentType& t) {
   std::ostringstream os;
   os << t.type_name << " (" << to_string(t.manifest.kind()) << ")\n  " << t.summary << "\n\n";
   os << port_diagram(t.type_name, t.manifest) << "\n";
+  if (!t.manifest.safety.empty()) os << "safety component: refuses live changes while a task runs: " << t.manifest.safety << "\n\n";
   os << "inputs:\n";
   if (t.manifest.inputs.empty()) os << "  (none)\n";
   for (const auto& i : t.manifest.inputs)
@@ -94,6 +95,8 @@ std::string describe_markdown(const ComponentType& t) {
   } else {
     os << "### `" << t.type_name << "` — " << to_string(t.manifest.kind()) << "\n\n" << t.summary << "\n\n";
   }
+  if (!t.manifest.safety.empty())
+    os << "**Safety component**: it refuses live changes (hot swap, `set`, reload) while a task runs: " << t.manifest.safety << "\n\n";
   if (!instance || !as_sequencer(instance.get())) os << "```\n" << port_diagram(t.type_name, t.manifest) << "```\n\n";
   if (!t.manifest.inputs.empty()) {
     os << "| input | type | required | description |\n|---|---|---|---|\n";

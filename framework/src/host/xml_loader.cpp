@@ -312,6 +312,9 @@ class Reader {
     check_attributes(root, file, {"name", "doc"});
     task.where = at(file, root);
     task.name = root->Attribute("name") ? root->Attribute("name") : fs::path(file).stem().string();
+    // The name is a folder name (${out} is out/<name> without --out): no path may hide in it.
+    if (root->Attribute("name") && !valid_id(task.name))
+      diags_.error(task.where, "invalid task name '" + task.name + "': it names the output folder out/<name>; use letters, digits, '_' and '-' only");
     std::map<std::string, int> ids;
     std::map<std::string, int> settings_seen;  // <clock>, <run>, <executor>: line of each
     const fs::path dir = fs::path(file).parent_path();

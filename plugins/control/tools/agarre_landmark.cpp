@@ -19,6 +19,7 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "agarre/vision/read_image.hpp"
 #include "agarre/control/calibration_choice.hpp"
 #include "agarre/control/image_border.hpp"
 #include "agarre/control/landmark_file.hpp"
@@ -37,16 +38,9 @@ cv::Mat read_image(const std::string& file, const char* option, std::string& err
     error = std::string(option) + " '" + file + "': no such file";
     return {};
   }
-  cv::Mat image;
-  try {
-    image = cv::imread(file, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    error = std::string(option) + " '" + file + "': " + e.what();
-    return {};
-  }
-  if (image.empty())
-    error = std::string(option) + " '" + file + "': cannot be read as an image (not an image format OpenCV reads)";
-  return image;
+  auto read = agarre::vision::read_image(file, cv::IMREAD_GRAYSCALE);
+  if (!read.error.empty()) error = std::string(option) + " " + read.error;
+  return read.pixels;
 }
 
 }  // namespace

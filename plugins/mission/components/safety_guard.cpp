@@ -26,6 +26,8 @@ namespace {
 class SafetyGuard final : public Component {
  public:
   SafetyGuard() {
+    declare_safety_component("it limits the arm's speed, acceleration, workspace and finger forces; a live change could loosen "
+                             "the limits while the arm moves");
     declare_parameter("workspace_min_m", min_, std::vector<double>{0.25, -0.30, 0.002}, "Lower corner of the tcp's box [x y z] (world)")
         .range(-100.0, 100.0).units("m");
     declare_parameter("workspace_max_m", max_, std::vector<double>{0.75, 0.30, 0.45}, "Upper corner of the tcp's box [x y z] (world)")

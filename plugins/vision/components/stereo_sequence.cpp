@@ -14,6 +14,7 @@
 #include "active_window.hpp"
 #include "agarre/plugin.hpp"
 #include "agarre/types/image.hpp"
+#include "agarre/vision/read_image.hpp"
 #include "image_sequence.hpp"
 
 namespace agarre::vision {
@@ -53,17 +54,16 @@ class StereoSequence final : public Component {
     }
     // The first pair, decoded now, fixes the size every later frame must have.
     cv::Mat first_left, first_right;
-    if (!decode(left_.frames.front().file, first_left))
-      return Status::refuse("parameter 'left': cannot decode '" + left_.frames.front().file.string() + "' as an image");
-    image_size_ = first_left.size();
+    image_size_ = cv::Size();  // not yet known: the library's limit applies to the first frame
+    if (!decode(left_.frames.front().file, first_left)) return Status::refuse("parameter 'left': " + last_decode_error_);
     if (right_) {
-      if (!decode(right_->frames.front().file, first_right))
-        return Status::refuse("parameter 'right': cannot decode '" + right_->frames.front().file.string() + "' as an image");
-      if (first_right.size() != image_size_)
+      if (!decode(right_->frames.front().file, first_right)) return Status::refuse("parameter 'right': " + last_decode_error_);
+      if (first_right.size() != first_left.size())
         return Status::refuse("left and right images differ in size: '" + left_.frames.front().file.string() + "' is " +
-                              size_text(image_size_) + ", '" + right_->frames.front().file.string() + "' is " +
+                              size_text(first_left.size()) + ", '" + right_->frames.front().file.string() + "' is " +
                               size_text(first_right.size()));
     }
+    image_size_ = first_left.size();
     return Status::success();
   }
 
@@ -98,6 +98,7 @@ class StereoSequence final : public Component {
   // destination matrix, cv::imdecode leaves it untouched when the data is not an image, so a
   // failure could not be told from success.
   bool decode(const std::filesystem::path& file, cv::Mat& image) {
+    last_decode_error_ = "cannot read '" + file.string() + "'";
     std::ifstream in(file, std::ios::binary);
     if (!in) return false;
     in.seekg(0, std::ios::end);
@@ -106,12 +107,16 @@ class StereoSequence final : public Component {
     in.seekg(0);
     file_bytes_.resize(static_cast<std::size_t>(length));
     if (!in.read(reinterpret_cast<char*>(file_bytes_.data()), length)) return false;
-    try {
-      image = cv::imdecode(file_bytes_, grey_ ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-    } catch (const cv::Exception&) {
+    // After the first pair every frame must have its size: a header declaring more is refused
+    // before decoding, as any image past the library's limit.
+    const std::uint64_t limit = image_size_.area() > 0 ? static_cast<std::uint64_t>(image_size_.area()) : vision::kMaxImagePixels;
+    auto decoded = vision::decode_image(file_bytes_, file.string(), grey_ ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR, limit);
+    if (!decoded.error.empty()) {
+      last_decode_error_ = decoded.error;
       return false;
     }
-    return !image.empty();
+    image = decoded.pixels;
+    return true;
   }
 
   double frame_time_s(const ImageSequence& seq, std::size_t k) const {
@@ -132,7 +137,7 @@ class StereoSequence final : public Component {
             const Input<cv::Rect>& roi) {
     const std::filesystem::path& file = seq.frames[k].file;
     if (!decode(file, pixels)) {
-      log(LogLevel::error, "cannot decode '" + file.string() + "' as an image: its frame is skipped");
+      log(LogLevel::error, last_decode_error_ + ": its frame is skipped");
       return;
     }
     if (pixels.size() != image_size_) {
@@ -167,6 +172,7 @@ class StereoSequence final : public Component {
   double time_offset_s_ = 0.0;
   bool ended_ = false;
   std::vector<uchar> file_bytes_;
+  std::string last_decode_error_;  // why the last decode() failed, naming the file
   cv::Mat decoded_left_, decoded_right_;  // the frames just decoded
 };
 

@@ -12,6 +12,7 @@
 
 #include "active_window.hpp"
 #include "agarre/plugin.hpp"
+#include "agarre/vision/read_image.hpp"
 #include "agarre/types/image.hpp"
 
 namespace agarre::vision {
@@ -27,11 +28,9 @@ class StillImage final : public Component {
 
   Status configure() override {
     if (file_.empty()) return Status::refuse("parameter 'file' is empty: give the image file to show");
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file_, ec))
-      return Status::refuse("parameter 'file': '" + file_ + "' is not a file");
-    pixels_ = cv::imread(file_, grey_ ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
-    if (pixels_.empty()) return Status::refuse("parameter 'file': '" + file_ + "' is not an image OpenCV can decode");
+    auto read = vision::read_image(file_, grey_ ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR);
+    if (!read.error.empty()) return Status::refuse("parameter 'file': " + read.error);
+    pixels_ = read.pixels;
     return Status::success();
   }
 

@@ -7,4 +7,4 @@ agarre_add_algorithm_library(agarre_vision_synthetic ALIAS vision_synthetic
   src/planar_view.cpp
   src/simulated_stereo_head.cpp
   PUBLIC agarre::vision_camera opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs)
+  PRIVATE agarre::vision_image_file opencv_imgproc opencv_imgcodecs)

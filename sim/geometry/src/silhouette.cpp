@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "agarre/sim/polygon_ops.hpp"
+#include "agarre/vision/read_image.hpp"
 #include "agarre/sim/polygon_validation.hpp"
 
 namespace agarre::sim {
@@ -147,12 +148,13 @@ SilhouetteShape silhouette_to_polygon(const cv::Mat& image, const SilhouetteOpti
 }
 
 SilhouetteShape load_silhouette(const std::filesystem::path& image_file, const SilhouetteOptions& options) {
-  const cv::Mat image = cv::imread(image_file.string(), cv::IMREAD_GRAYSCALE);
-  if (image.empty()) {
+  const auto read = vision::read_image(image_file, cv::IMREAD_GRAYSCALE);
+  if (!read.error.empty()) {
     SilhouetteShape result;
-    result.errors.push_back(image_file.string() + ": cannot read the image (missing, or not an image format OpenCV reads)");
+    result.errors.push_back("silhouette image " + read.error);
     return result;
   }
+  const cv::Mat& image = read.pixels;
   SilhouetteShape result = silhouette_to_polygon(image, options);
   for (std::string& error : result.errors) error = image_file.string() + ": " + error;
   return result;

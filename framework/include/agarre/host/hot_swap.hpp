@@ -46,6 +46,8 @@ struct HotSwapOptions {
   // Poll the plugin libraries in use and the task's files this often, and apply what changed
   // (a rebuilt library is reloaded, a changed file is applied). Zero: no watch.
   double watch_period_s = 0.0;
+  // Let live changes reach safety components (development only: agarre run --allow-safety-changes).
+  bool allow_safety_changes = false;
 };
 
 class FileWatch;
@@ -84,6 +86,8 @@ class HotSwap {
   std::string execute(const std::string& command, bool& ok);
   std::string swap_type(const std::vector<std::string>& words, bool& ok);
   std::string set_parameter(const std::vector<std::string>& words, bool& ok);
+  // Why node `node` may not change while the task runs (a safety component), or empty.
+  std::string safety_refusal(std::size_t node) const;
   std::string reload_library(const std::string& library, bool& ok);
   std::string apply_task_file(bool& ok);
   std::string status() const;

@@ -54,6 +54,19 @@ std::optional<std::string> prepare_folder(const fs::path& folder, const char* wh
   return std::nullopt;
 }
 
+// Without creating anything (configure, `agarre validate`): the folder exists and is
+// writable, or its nearest existing ancestor is a folder it could be created in.
+std::optional<std::string> creatable_folder(const fs::path& folder, const char* what) {
+  std::error_code ec;
+  fs::path p = fs::absolute(folder, ec);
+  while (!p.empty() && !fs::exists(p, ec) && p != p.parent_path()) p = p.parent_path();
+  if (!fs::is_directory(p, ec))
+    return "cannot create the " + std::string(what) + " '" + folder.string() + "': '" + p.string() + "' is not a folder";
+  if (::access(p.c_str(), W_OK) != 0)
+    return "cannot create or write into the " + std::string(what) + " '" + folder.string() + "': '" + p.string() + "' is not writable";
+  return std::nullopt;
+}
+
 bool supported_frame(const cv::Mat& frame) {
   return frame.type() == CV_8UC1 || frame.type() == CV_8UC3 || frame.type() == CV_8UC4;
 }
@@ -101,7 +114,7 @@ std::optional<FrameSinkProblem> FrameSink::check(const FrameSinkOptions& o) {
   if (!(o.fps > 0.0) || !std::isfinite(o.fps))
     return FrameSinkProblem{"fps", "must be a positive number of frames per second, got " + std::to_string(o.fps)};
   if (!o.folder.empty())
-    if (auto problem = prepare_folder(o.folder, "frame folder")) return FrameSinkProblem{"folder", *problem};
+    if (auto problem = creatable_folder(o.folder, "frame folder")) return FrameSinkProblem{"folder", *problem};
   if (!o.video.empty()) {
     const std::string ext = video_extension(o.video);
     const auto codec = codec_for(ext);
@@ -113,8 +126,7 @@ std::optional<FrameSinkProblem> FrameSink::check(const FrameSinkOptions& o) {
     if (video.filename().string() == ext)  // "/tmp/.avi" names no file
       return FrameSinkProblem{"video", "'" + o.video + "' names no file, only an extension"};
     const fs::path parent = video.has_parent_path() ? video.parent_path() : fs::path(".");
-    if (auto problem = prepare_folder(parent, "video folder")) return FrameSinkProblem{"video", *problem};
-    if (auto problem = probe_video_writer(video, *codec, o.fps)) return FrameSinkProblem{"video", *problem};
+    if (auto problem = creatable_folder(parent, "video folder")) return FrameSinkProblem{"video", *problem};
   }
   if (o.window == WindowMode::on && !display_available())
     return FrameSinkProblem{"window", "'on' needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is set; "
@@ -125,6 +137,15 @@ std::optional<FrameSinkProblem> FrameSink::check(const FrameSinkOptions& o) {
 std::optional<FrameSinkProblem> FrameSink::open(const FrameSinkOptions& o) {
   close();
   if (auto problem = check(o)) return problem;
+  // Only now are folders made and the codec tried (check() writes nothing).
+  if (!o.folder.empty())
+    if (auto problem = prepare_folder(o.folder, "frame folder")) return FrameSinkProblem{"folder", *problem};
+  if (!o.video.empty()) {
+    const fs::path video(o.video);
+    if (auto problem = prepare_folder(video.has_parent_path() ? video.parent_path() : fs::path("."), "video folder"))
+      return FrameSinkProblem{"video", *problem};
+    if (auto problem = probe_video_writer(video, *codec_for(video_extension(o.video)), o.fps)) return FrameSinkProblem{"video", *problem};
+  }
   options_ = o;
   frames_ = resized_ = 0;
   last_time_s_.reset();

@@ -5,6 +5,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "agarre/vision/read_image.hpp"
+
 namespace agarre::vision {
 namespace {
 
@@ -89,11 +91,12 @@ SilhouetteLoad load_silhouette(const std::filesystem::path& file, double size_m,
     out.error = "silhouette file '" + file.string() + "' does not exist";
     return out;
   }
-  const cv::Mat mask = cv::imread(file.string(), cv::IMREAD_GRAYSCALE);
-  if (mask.empty()) {
-    out.error = "cannot decode silhouette file '" + file.string() + "' as an image";
+  const auto read = read_image(file, cv::IMREAD_GRAYSCALE);
+  if (!read.error.empty()) {
+    out.error = "silhouette file " + read.error;
     return out;
   }
+  const cv::Mat& mask = read.pixels;
   out.silhouette = silhouette_from_mask(mask, size_m, pixel_size_m);
   if (!out.silhouette) out.error = "silhouette file '" + file.string() + "' has no object pixel (all zero)";
   return out;

@@ -64,9 +64,9 @@ class FrameSink final {
   FrameSink& operator=(const FrameSink&) = delete;
   ~FrameSink() { close(); }
 
-  // Checks the options without keeping anything open: creates the folders, checks the
-  // prefix, the video extension and that a video writer opens with that codec (a short
-  // probe file is written and removed), and the window rule.
+  // Checks the options without writing anything (configure, `agarre validate`): the prefix,
+  // the video extension, that the folders exist or can be created, and the window rule.
+  // open() then creates the folders and tries the codec (a short probe file, removed).
   static std::optional<FrameSinkProblem> check(const FrameSinkOptions& options);
 
   // check(), then opens times.txt (truncated) and the window; the video opens on the first
