@@ -8,6 +8,7 @@
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -74,9 +75,22 @@ int write_out(const std::string& file, const std::string& text) {
     std::cout << text;
     return exit_ok;
   }
-  std::ofstream o(file);
-  if (!o || !(o << text)) {
-    std::cerr << "cannot write '" << file << "'\n";
+  // A temporary name, then a rename: the file is whole or absent, even if the process is killed
+  // or the disk fills while it writes.
+  const std::string partial = file + ".partial";
+  {
+    std::ofstream o(partial);
+    if (!o || !(o << text) || !o.flush()) {
+      std::cerr << "cannot write '" << file << "' (through '" << partial << "': the disk is full, or the folder is not writable)\n";
+      std::error_code ec;
+      std::filesystem::remove(partial, ec);
+      return exit_run_failed;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, file, ec);
+  if (ec) {
+    std::cerr << "cannot write '" << file << "': " << ec.message() << "\n";
     return exit_run_failed;
   }
   return exit_ok;

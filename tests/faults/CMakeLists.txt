@@ -41,3 +41,11 @@ foreach(case "lift;arm command;throw" "approach;arm command;nan" "approach;track
   set_tests_properties("faults: mission ${moment}, ${point}, ${kind}: a safe stop" PROPERTIES
     LABELS "mission_integration" TIMEOUT 300 ${AGARRE_GL_TEST_PROPERTIES})
 endforeach()
+
+# Crash safety (a mission killed with SIGKILL; a disk that fills): about 10 s.
+add_executable(agarre_crash_safety_tests crash_safety_test.cpp)
+target_link_libraries(agarre_crash_safety_tests PRIVATE agarre_test_support Catch2::Catch2)
+agarre_path_definitions(agarre_crash_safety_tests SOURCES crash_safety_test.cpp DEFINITIONS AGARRE_CLI_PATH="$<TARGET_FILE:agarre>")
+add_dependencies(agarre_crash_safety_tests agarre agarre-mission-report agarre_mission agarre_sim agarre_sequencing agarre_control agarre_tracking)
+agarre_set_warnings(agarre_crash_safety_tests)
+catch_discover_tests(agarre_crash_safety_tests TEST_PREFIX "faults: " PROPERTIES LABELS "mission_integration" TIMEOUT 300 ${AGARRE_GL_TEST_PROPERTIES})

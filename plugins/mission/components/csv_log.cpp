@@ -43,8 +43,11 @@ class CsvLog final : public Component {
   Status start() override {
     std::error_code ec;
     if (const auto folder = std::filesystem::path(file_).parent_path(); !folder.empty()) std::filesystem::create_directories(folder, ec);
-    out_.open(file_);
-    if (!out_) return Status::refuse("parameter 'file': cannot create '" + file_ + "'");
+    // Written as "<file>.partial" and renamed by stop(): a series cut by a kill is never taken
+    // for a finished one, and `agarre report` reads it up to its last whole row.
+    out_.open(partial_file());
+    if (!out_) return Status::refuse("parameter 'file': cannot create '" + partial_file() + "'");
+    write_failed_ = false;
     std::istringstream names(names_);
     std::vector<std::string> name_list{std::istream_iterator<std::string>(names), std::istream_iterator<std::string>()};
     std::size_t next_name = 0;
@@ -95,11 +98,24 @@ class CsvLog final : public Component {
       }
     }
     out_ << '\n';
+    // A full disk: said once, as a failed step (the mission's fault event), not silently.
+    if (!out_ && !write_failed_) {
+      write_failed_ = true;
+      throw std::runtime_error("cannot write '" + partial_file() + "' (the disk is full, or the file went away): rows from cycle " +
+                               std::to_string(ctx.cycle()) + " on are lost");
+    }
   }
 
-  void stop() override { out_.close(); }
+  void stop() override {
+    if (!out_.is_open()) return;
+    out_.close();
+    std::error_code ec;
+    if (!write_failed_) std::filesystem::rename(partial_file(), file_, ec);
+  }
 
  private:
+  std::string partial_file() const { return file_ + ".partial"; }
+
   int size(std::size_t k) const {
     // sizes lists the connected vector inputs in order.
     std::size_t index = 0;
@@ -107,6 +123,7 @@ class CsvLog final : public Component {
     return index < sizes_.size() ? static_cast<int>(sizes_[index]) : 1;
   }
 
+  bool write_failed_ = false;
   std::array<Input<std::vector<double>>*, kVectors> vectors_{};
   std::array<Input<double>*, kScalars> scalars_{};
   std::array<Input<std::string>*, kTexts> texts_{};

@@ -66,13 +66,24 @@ ReportResult write_mission_report(const ReportOptions& o) {
     return result;
   }
   const fs::path dir(o.dir);
-  const std::string series_file = (dir / "series.csv").string(), report_file = (dir / "report.json").string();
-  auto table = read_series_csv(series_file);
+  // A run that was killed leaves its series as series.csv.partial (possibly cut in a row) and
+  // no report.json: the page is made from what is whole, and says so (docs/reliability.md).
+  const bool cut = !fs::exists(dir / "series.csv", ec) && fs::exists(dir / "series.csv.partial", ec);
+  const std::string series_name = cut ? "series.csv.partial" : "series.csv";
+  const std::string series_file = (dir / series_name).string(), report_file = (dir / "report.json").string();
+  auto table = cut ? read_series_csv_whole_rows(series_file) : read_series_csv(series_file);
   if (auto* e = std::get_if<std::string>(&table)) {
     result.error = *e;
     return result;
   }
-  auto report = read_run_report(report_file);
+  if (cut) result.notes.push_back(series_file + ": the run did not finish writing its series (killed?): read up to its last whole row");
+  std::variant<RunReport, std::string> report = RunReport{};
+  if (cut && !fs::exists(report_file, ec)) {
+    std::get<RunReport>(report).reason = "the run ended without writing report.json (killed?)";
+    result.notes.push_back(report_file + ": missing: the run was stopped before it ended; states and signals are not known");
+  } else {
+    report = read_run_report(report_file);
+  }
   if (auto* e = std::get_if<std::string>(&report)) {
     result.error = *e;
     return result;
@@ -91,7 +102,7 @@ ReportResult write_mission_report(const ReportOptions& o) {
   fs::create_directories(dir / "plots", ec);
   PageContent page;
   page.report = r;
-  page.series_file = "series.csv";
+  page.series_file = series_name;
   page.report_file = "report.json";
   page.series_rows = t.rows();
   page.grasp = grasp_summary(t, s, r);

@@ -123,4 +123,14 @@ std::variant<SeriesTable, std::string> read_series_csv(const std::string& file) 
   return parse_series_csv(text.str(), file);
 }
 
+std::variant<SeriesTable, std::string> read_series_csv_whole_rows(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return file + ": cannot open the time series (no such file, or not readable)";
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string whole = text.str();
+  whole.resize(whole.rfind('\n') == std::string::npos ? 0 : whole.rfind('\n') + 1);  // a row cut by the kill is dropped
+  return parse_series_csv(whole, file);
+}
+
 }  // namespace agarre::mission

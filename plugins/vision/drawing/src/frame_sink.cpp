@@ -101,6 +101,11 @@ std::optional<std::string> probe_video_writer(const fs::path& video, const Video
 
 bool display_available() { return set("DISPLAY") || set("WAYLAND_DISPLAY"); }
 
+std::string partial_video_path(const std::string& video) {
+  const fs::path p(video);
+  return (p.parent_path() / (p.stem().string() + ".partial" + p.extension().string())).string();
+}
+
 std::string video_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -217,7 +222,9 @@ std::string FrameSink::write_video(const cv::Mat& frame) {
   try {
     if (!video_.isOpened()) {
       const auto codec = codec_for(video_extension(options_.video));
-      video_.open(options_.video, codec->fourcc, options_.fps, colour_.size(), true);
+      // Written as "<name>.partial.<ext>" and renamed when closed: a video cut by a kill is
+      // never taken for a finished one (docs/reliability.md).
+      video_.open(partial_video_path(options_.video), codec->fourcc, options_.fps, colour_.size(), true);
       if (!video_.isOpened())
         return "cannot open the video '" + options_.video + "' for " + std::to_string(colour_.cols) + "x" +
                std::to_string(colour_.rows) + " frames with the " + codec->name + " codec";
@@ -237,7 +244,11 @@ std::string FrameSink::write_video(const cv::Mat& frame) {
 }
 
 void FrameSink::close() {
-  if (video_.isOpened()) video_.release();
+  if (video_.isOpened()) {
+    video_.release();
+    std::error_code ec;
+    fs::rename(partial_video_path(options_.video), options_.video, ec);
+  }
   if (times_.is_open()) times_.close();
   if (window_open_) {
     try {

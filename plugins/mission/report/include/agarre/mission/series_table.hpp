@@ -27,5 +27,8 @@ struct SeriesTable {
 // The table, or a sentence naming the file and line of the first problem ("series.csv:12: ...").
 std::variant<SeriesTable, std::string> parse_series_csv(std::string_view text, const std::string& file);
 std::variant<SeriesTable, std::string> read_series_csv(const std::string& file);
+// The same for a series whose writer was stopped mid-row (series.csv.partial after a kill):
+// whatever follows the last line end is left out.
+std::variant<SeriesTable, std::string> read_series_csv_whole_rows(const std::string& file);
 
 }  // namespace agarre::mission

@@ -44,6 +44,8 @@ bool display_available();
 
 // Lowercase extension of a video path with its dot (".avi"), or "" when it has none.
 std::string video_extension(const std::string& path);
+// The name a video is written under until it is closed: "run.avi" -> "run.partial.avi".
+std::string partial_video_path(const std::string& video);
 
 // Writes frames (8-bit grey, BGR or BGRA) to the outputs chosen in the options.
 //
