@@ -21,8 +21,9 @@ TEST_CASE("the plan leaves out the kinds a connection cannot carry", "[faults][p
     if (c.kind == "nan" || c.kind == "inf") CHECK(c.point.carries == Carries::numbers);
     if (c.kind == "absurd") CHECK(c.point.carries != Carries::other);
   }
-  // 13 points x 8 kinds, less NaN/inf on 7 non-numeric points and absurd on 3 structured ones, twice.
-  CHECK(cases.size() == 2 * (13 * 8 - 7 * 2 - 3));
+  // The approach: 9 points (2 images, 3 structured, 4 numeric) x 8 kinds, less NaN/inf on 5 and
+  // absurd on 3; the lift: 6 points (2 arm, 2 numeric, a text, a flag) less NaN/inf on 2.
+  CHECK(cases.size() == (9 * 8 - 5 * 2 - 3) + (6 * 8 - 2 * 2));
   CHECK(cases.front().id() == "approach-left_camera-throw");
 }
 
@@ -34,6 +35,7 @@ TEST_CASE("a case's task splices the fault into its point and runs from anywhere
   CHECK_THAT(t.xml, Catch::Contains(R"(<splice output="mission/approach/law.velocity" through="fault"/>)"));
   CHECK_THAT(t.xml, Catch::Contains(R"(<param name="kind" value="hang"/>)"));
   CHECK_THAT(t.xml, Catch::Contains(R"(<param name="cycles" value="3"/>)"));
+  CHECK_THAT(t.xml, Catch::Contains(R"(<state name="grasp_approach" behaviors="mission/approach left_perception right_perception" timeout_s="15"/>)"));
   CHECK_THAT(t.xml, Catch::Contains("file=\"" + (fs::path(agarre::test::source_dir()) / "behaviors/grasp_mission.xml").lexically_normal().string()));
   // It loads: every name in it resolves, the splice included (parameter paths such as the
   // scene's are the repository's, as for the campaign, which runs from there).

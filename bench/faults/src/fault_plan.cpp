@@ -22,12 +22,12 @@ std::vector<InjectionPoint> mission_points() {
       {"stereo translation", "mission/approach/stereo.points", Carries::numbers},
       {"target generator", "mission/approach/generator.target", Carries::other},
       {"control law", "mission/approach/law.velocity", Carries::numbers},
-      {"arm command", "mission/guard.velocity", Carries::numbers, true},
-      {"arm pose", "arm.tcp_pose", Carries::numbers},
-      {"gripper command", "mission/gripper_command.out", Carries::text},
-      {"gripper width", "gripper.width_m", Carries::numbers},
-      {"finger contacts", "contacts.holding", Carries::flag},
-      {"finger force", "contacts.left_force_n", Carries::numbers},
+      {"arm command", "mission/guard.velocity", Carries::numbers, true, {"approach", "lift"}},
+      {"arm pose", "arm.tcp_pose", Carries::numbers, false, {"approach", "lift"}},
+      {"gripper command", "mission/gripper_command.out", Carries::text, false, {"lift"}},
+      {"gripper width", "gripper.width_m", Carries::numbers, false, {"lift"}},
+      {"finger contacts", "contacts.holding", Carries::flag, false, {"lift"}},
+      {"finger force", "contacts.left_force_n", Carries::numbers, false, {"lift"}},
   };
 }
 
@@ -46,8 +46,9 @@ std::vector<FaultCase> fault_cases(const std::vector<InjectionPoint>& points, co
   std::vector<FaultCase> out;
   for (const auto& m : moments)
     for (const auto& p : points)
-      for (const auto& k : kinds)
-        if (applies(k, p.carries)) out.push_back({p, k, m});
+      if (std::find(p.moments.begin(), p.moments.end(), m.name) != p.moments.end())
+        for (const auto& k : kinds)
+          if (applies(k, p.carries)) out.push_back({p, k, m});
   return out;
 }
 
@@ -82,6 +83,9 @@ TaskText fault_task(const fs::path& task_file, const FaultCase& c) {
   tinyxml2::XMLElement* task = doc.FirstChildElement("task");
   if (!task) return {"", task_file.string() + ": no <task> element"};
   absolute_files(task->FirstChildElement(), fs::absolute(task_file).parent_path());
+  if (tinyxml2::XMLElement* seq = task->FirstChildElement("sequencer"))
+    for (tinyxml2::XMLElement* st = seq->FirstChildElement("state"); st; st = st->NextSiblingElement("state"))
+      if (st->DoubleAttribute("timeout_s", 0.0) > kStateTimeoutS) st->SetAttribute("timeout_s", kStateTimeoutS);
   tinyxml2::XMLElement* fault = doc.NewElement("component");
   fault->SetAttribute("id", "fault");
   fault->SetAttribute("type", "test.fault");

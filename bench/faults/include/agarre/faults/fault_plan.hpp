@@ -19,6 +19,9 @@ struct InjectionPoint {
   // The arm's own command: a non-finite value there is the fault itself, which the arm refuses;
   // elsewhere one reaching the arm is a failure of the chain.
   bool is_arm_command = false;
+  // The moments at which a fault here matters: the perception chain during the approach, the
+  // gripper and the contacts while an object is held, the arm in both.
+  std::vector<std::string> moments{"approach"};
 };
 
 struct Moment {
@@ -52,7 +55,10 @@ std::vector<FaultCase> fault_cases(const std::vector<InjectionPoint>& points, co
 std::vector<std::pair<std::string, std::string>> fault_parameters(const FaultCase& c);
 
 // The task `task_file` with the fault spliced in: file attributes made absolute so that the
-// copy runs from anywhere. An error message when the task cannot be read or parsed.
+// copy runs from anywhere, and the sequencer's state timeouts capped at kStateTimeoutS (a fault
+// that leaves a state stuck is then told in 15 s, not 40). An error message when the task cannot
+// be read or parsed.
+inline constexpr double kStateTimeoutS = 15.0;
 struct TaskText {
   std::string xml;
   std::string error;
