@@ -339,6 +339,14 @@ int plugins_command(const CommonOptions& common, bool verbose) {
   add_paths(host, common);
   Diagnostics diags;
   host.discover(diags);
+  print(diags);
+  if (host.types().empty()) {
+    std::string folders;
+    for (const auto& p : host.search_paths()) folders += (folders.empty() ? "" : ", ") + p.string();
+    std::cerr << "no component type found: no plugin library loaded from the search path (" << folders
+              << "); run 'agarre plugins -v' to see each folder and library\n";
+    if (!verbose) return exit_not_found;
+  }
   std::size_t width = 0;
   for (const auto* t : host.types()) width = std::max(width, t->type_name.size());
   for (const auto* t : host.types()) {
@@ -359,7 +367,7 @@ int plugins_command(const CommonOptions& common, bool verbose) {
   } else if (!host.failed_libraries().empty()) {
     std::cerr << host.failed_libraries().size() << " librar(y/ies) failed to load; run 'agarre plugins -v' to see why\n";
   }
-  return exit_ok;
+  return host.types().empty() ? exit_not_found : exit_ok;
 }
 
 int describe_command(const CommonOptions& common, const std::string& what, bool markdown, const std::string& out_file) {

@@ -6,6 +6,7 @@ add_executable(agarre_unit_tests
   composite_test.cpp
   recording_test.cpp
   cli_test.cpp
+  plugin_folder_test.cpp
 )
 target_link_libraries(agarre_unit_tests PRIVATE agarre_test_support nlohmann_json::nlohmann_json)
 # The agarre command of this build (an absolute path): only on the file that runs it

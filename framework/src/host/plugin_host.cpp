@@ -1,5 +1,10 @@
 #include "agarre/host/plugin_host.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+
 #include <cxxabi.h>
 #include <dlfcn.h>
 
@@ -116,10 +121,41 @@ bool PluginHost::on_search_path(const fs::path& file) const {
   return std::find(search_paths_.begin(), search_paths_.end(), parent) != search_paths_.end();
 }
 
+namespace {
+
+// Why libraries in `dir` must not be loaded: a folder others may write into lets them replace a
+// plugin that then runs inside the robot's process. Empty when it is safe, or when the user
+// allows it for development (AGARRE_ALLOW_UNSAFE_PLUGIN_DIRS=1).
+std::string unsafe_folder(const fs::path& dir) {
+  if (const char* allow = std::getenv("AGARRE_ALLOW_UNSAFE_PLUGIN_DIRS"); allow && std::string(allow) == "1") return {};
+  struct stat st{};
+  if (::stat(dir.c_str(), &st) != 0) return {};
+  char mode[8];
+  std::snprintf(mode, sizeof mode, "%04o", static_cast<unsigned>(st.st_mode & 07777));
+  if (st.st_mode & S_IWOTH)
+    return "plugin folder '" + dir.string() + "' is writable by every user (mode " + mode +
+           "): its libraries are not loaded, since anyone could replace one; run chmod o-w on it, or set "
+           "AGARRE_ALLOW_UNSAFE_PLUGIN_DIRS=1 for development";
+  if (st.st_uid != ::geteuid() && st.st_uid != 0)
+    return "plugin folder '" + dir.string() + "' belongs to another user (uid " + std::to_string(st.st_uid) +
+           "): its libraries are not loaded; use a folder of your own or root's, or set AGARRE_ALLOW_UNSAFE_PLUGIN_DIRS=1 for development";
+  return {};
+}
+
+}  // namespace
+
 void PluginHost::discover(Diagnostics& diags) {
   for (const auto& dir : search_paths_) {
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) continue;
+    if (!fs::is_directory(dir, ec)) {
+      diags.warning({dir.string(), 0}, fs::exists(dir, ec) ? "the plugin search path names a file, not a folder"
+                                                           : "the plugin folder does not exist");
+      continue;
+    }
+    if (const std::string why = unsafe_folder(dir); !why.empty()) {
+      diags.warning({dir.string(), 0}, why);
+      continue;
+    }
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir, ec))
       if (e.path().extension() == ".so" && e.is_regular_file(ec)) files.push_back(e.path());
