@@ -2,6 +2,7 @@
 // benchmark) and on MPEG-7 silhouettes, for several desired accuracies.
 #include <catch2/catch.hpp>
 #include <opencv2/imgproc.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -204,6 +205,50 @@ TEST_CASE("the refinement from a carried spline reaches the accuracy with few mo
   CHECK(refined.initial_control_points <= first.spline.control_point_count());
   const SetupResult fresh = fit(after, 1.0);
   CHECK(refined.spline.control_point_count() <= fresh.spline.control_point_count() + 8);
+}
+
+TEST_CASE("the local repair refines only the spans the contour moved away from", "[setup][refine]") {
+  // A bump grows on one lobe: the spans far from it keep their control points, and the spline
+  // fits the new contour at the desired accuracy again.
+  const ClosedBSpline shape = test::lobed_spline({200, 200}, 108, 5, 0.35, 20);
+  const SetupResult first = fit(contour_of(shape), 1.0);
+  REQUIRE(first.accuracy_reached);
+  cv::Mat image = test::render(shape, {400, 400}, 255, 0);
+  const cv::Point2d bump = shape.point(0.0);
+  cv::circle(image, cv::Point(bump), 6, 255, cv::FILLED);
+  const vision::Contour after = test::describe(image).external();
+  std::vector<double> distances;
+  REQUIRE(distances_to_spline(after.points, first.spline, distances) > 3.0);
+  SetupParams params;
+  params.accuracy_px = 1.0;
+  const SetupResult repaired = repair_bspline(after, first.spline, distances, 1.0, params);
+  REQUIRE(repaired.ok);
+  CHECK(repaired.accuracy_reached);
+  CHECK(max_distance_to_spline(after.points, repaired.spline, 32) <= repaired.accuracy_px + 0.1);
+  const std::vector<cv::Point2d>& kept = repaired.spline.control_points();
+  int far = 0, unchanged = 0;
+  for (const cv::Point2d& p : first.spline.control_points()) {
+    if (cv::norm(p - bump) < 60.0) continue;
+    ++far;
+    unchanged += std::find(kept.begin(), kept.end(), p) != kept.end();
+  }
+  CHECK(far > 10);
+  CHECK(unchanged == far);
+}
+
+TEST_CASE("the refinement drops the few knots of a carried spline that fall out of order", "[setup][refine]") {
+  const vision::Contour contour = contour_of(test::lobed_spline({200, 200}, 110, 3, 0.3, 12));
+  const SetupResult set_up = fit(contour, 1.0);
+  REQUIRE(set_up.ok);
+  std::vector<cv::Point2d> swapped = set_up.spline.control_points();
+  REQUIRE(swapped.size() > 20);
+  std::swap(swapped[5], swapped[7]);
+  SetupParams params;
+  params.accuracy_px = 1.0;
+  const SetupResult refined = refine_bspline(contour, ClosedBSpline(swapped), params);
+  REQUIRE(refined.ok);
+  CHECK(refined.initial_control_points < static_cast<int>(swapped.size()));  // the swapped knot dropped
+  CHECK(refined.accuracy_reached);
 }
 
 TEST_CASE("the refinement refuses a spline that runs the other way round the contour", "[setup][refine]") {

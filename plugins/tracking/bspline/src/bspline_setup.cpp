@@ -387,6 +387,29 @@ double max_distance_to_spline(const std::vector<cv::Point2d>& points, const Clos
   return worst;
 }
 
+double distances_to_spline(const std::vector<cv::Point2d>& points, const ClosedBSpline& spline,
+                           std::vector<double>& distances, double spacing_px, int max_samples_per_span) {
+  // Span j runs between the midpoints of P_{j-1} P_j and P_j P_{j+1} with P_j as its Bezier
+  // control point, so it is no longer than half of those two legs.
+  const std::vector<cv::Point2d>& controls = spline.control_points();
+  const int count = spline.span_count();
+  std::vector<cv::Point2d> polyline;
+  polyline.reserve(points.size() + static_cast<std::size_t>(count));
+  for (int j = 0; j < count; ++j) {
+    const cv::Point2d before = controls[static_cast<std::size_t>((j + count - 1) % count)];
+    const cv::Point2d here = controls[static_cast<std::size_t>(j)];
+    const cv::Point2d after = controls[static_cast<std::size_t>((j + 1) % count)];
+    const double bound = 0.5 * (cv::norm(here - before) + cv::norm(after - here));
+    const int samples = std::clamp(static_cast<int>(std::ceil(bound / spacing_px)), 1, max_samples_per_span);
+    for (int i = 0; i < samples; ++i) polyline.push_back(spline.point(j + static_cast<double>(i) / samples));
+  }
+  const PolylineIndex index(polyline);
+  distances.resize(points.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) worst = std::max(worst, distances[i] = index.nearest(points[i]).distance);
+  return worst;
+}
+
 namespace {
 
 // Why the contour or the parameters cannot be set up; empty when they can.
@@ -439,44 +462,115 @@ SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& pa
   return result;
 }
 
+namespace {
+
+// A carried spline's knots may fall out of order where the contour changed (a leg of a jagged
+// outline now nearer another's spans): those are dropped, as long as they are this fraction
+// of the spans at most; beyond it the spline does not follow the contour.
+constexpr double kMaxDroppedKnotFraction = 0.1;
+
+// The longest run of `offsets` (each in [0, n)) that increases strictly, as indices into it,
+// in order (patience sorting: O(m log m)).
+std::vector<std::size_t> longest_increasing(const std::vector<int>& offsets) {
+  std::vector<std::size_t> tails;                       // index of the smallest tail per length
+  std::vector<std::size_t> previous(offsets.size(), 0);  // the element before each in its run
+  for (std::size_t i = 0; i < offsets.size(); ++i) {
+    const auto at = std::lower_bound(tails.begin(), tails.end(), offsets[i],
+                                     [&](std::size_t t, int value) { return offsets[t] < value; });
+    if (at != tails.begin()) previous[i] = *(at - 1);
+    if (at == tails.end()) tails.push_back(i);
+    else *at = i;
+  }
+  std::vector<std::size_t> run(tails.size());
+  std::size_t k = tails.empty() ? 0 : tails.back();
+  for (std::size_t r = run.size(); r-- > 0;) run[r] = k, k = previous[k];
+  return run;
+}
+
+// The spans of `initial` on `contour` for its refinement: span j keeps the initial control point
+// P_j; its knot is the contour point nearest to where the span starts. The knots must run once
+// round the contour, in order: the few that do not are dropped, with their control points.
+// Spans shorter than a contour point (two knots on the same point) are dropped too: the
+// refinement splits again wherever that leaves the spline too far. A span is `changed` when a
+// control point beside it was dropped (the spline differs from `initial` there). Empty, with
+// `reason` set, when the spline cannot be refined.
+std::vector<Span> carried_spans(const vision::Contour& contour, const ClosedBSpline& initial, std::string& reason) {
+  if (initial.control_point_count() < ClosedBSpline::min_control_points()) {
+    reason = "the initial spline has fewer than 3 control points";
+    return {};
+  }
+  const PolylineIndex index(contour.points);
+  const int n = contour.point_count();
+  const int m = initial.control_point_count();
+  std::vector<int> knots(static_cast<std::size_t>(m));
+  std::vector<std::size_t> distinct;  // the spans whose knot differs from the one before
+  for (int j = 0; j < m; ++j) {
+    const PolylineIndex::Nearest nearest = index.nearest(initial.point(j));
+    knots[j] = nearest.along < 0.5 ? nearest.segment : (nearest.segment + 1) % n;
+    if (distinct.empty() || knots[distinct.back()] != knots[j]) distinct.push_back(static_cast<std::size_t>(j));
+  }
+  if (distinct.size() > 1 && knots[distinct.back()] == knots[distinct.front()]) distinct.pop_back();
+  std::vector<int> offsets;
+  for (const std::size_t j : distinct) offsets.push_back(wrap(knots[j] - knots[distinct.front()], n));
+  const std::vector<std::size_t> in_order = longest_increasing(offsets);
+  if (static_cast<double>(distinct.size() - in_order.size()) > kMaxDroppedKnotFraction * static_cast<double>(distinct.size())) {
+    reason = "the initial spline's spans do not follow the contour in order";
+    return {};
+  }
+  if (in_order.size() < static_cast<std::size_t>(ClosedBSpline::min_control_points())) {
+    reason = "the initial spline's spans start at fewer than 3 contour points";
+    return {};
+  }
+  std::vector<std::size_t> kept;  // indices of `initial`'s control points
+  for (const std::size_t k : in_order) kept.push_back(distinct[k]);
+  std::vector<Span> spans;
+  const std::size_t count = kept.size(), total = static_cast<std::size_t>(m);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t j = kept[k], before = kept[(k + count - 1) % count], after = kept[(k + 1) % count];
+    const bool dropped_beside = (before + 1) % total != j || (j + 1) % total != after;
+    spans.push_back({knots[j], knots[after], initial.control_points()[j], dropped_beside, {}});
+  }
+  return spans;
+}
+
+}  // namespace
+
 SetupResult refine_bspline(const vision::Contour& contour, const ClosedBSpline& initial, const SetupParams& params) {
   SetupResult result;
   result.reason = setup_problem(contour, params);
   if (!result.reason.empty()) return result;
-  if (initial.control_point_count() < ClosedBSpline::min_control_points()) {
-    result.reason = "the initial spline has fewer than 3 control points";
+  std::vector<Span> spans = carried_spans(contour, initial, result.reason);
+  if (spans.empty()) return result;
+  for (Span& span : spans) span.changed = true;
+  refine(Fitter(contour, params), std::move(spans), params, result);
+  return result;
+}
+
+SetupResult repair_bspline(const vision::Contour& contour, const ClosedBSpline& initial,
+                           const std::vector<double>& distances, double tolerance_px, const SetupParams& params) {
+  SetupResult result;
+  result.reason = setup_problem(contour, params);
+  if (!result.reason.empty()) return result;
+  if (distances.size() != contour.points.size()) {
+    result.reason = "one distance per contour point is needed";
     return result;
   }
-  // Span j keeps the initial control point P_j; its knot is the contour point nearest to where
-  // the span starts. The knots must run once round the contour, in order.
-  // Spans shorter than a contour point (two knots on the same point) are dropped: the refinement
-  // splits again wherever that leaves the spline too far.
-  const PolylineIndex index(contour.points);
+  std::vector<Span> spans = carried_spans(contour, initial, result.reason);
+  if (spans.empty()) return result;
+  // Only the spans with a point beyond the tolerance start as changed (measure() adds the
+  // spans they influence); the error of the others stays zero, and their points' distances
+  // are the ones given.
   const int n = contour.point_count();
-  std::vector<Span> spans;
-  for (int j = 0; j < initial.control_point_count(); ++j) {
-    const PolylineIndex::Nearest nearest = index.nearest(initial.point(j));
-    const int from = nearest.along < 0.5 ? nearest.segment : (nearest.segment + 1) % n;
-    if (!spans.empty() && spans.back().from == from) continue;
-    spans.push_back({from, from, initial.control_points()[static_cast<std::size_t>(j)], true, {}});
-  }
-  if (spans.size() > 1 && spans.back().from == spans.front().from) spans.pop_back();
-  const int count = static_cast<int>(spans.size());
-  if (count < ClosedBSpline::min_control_points()) {
-    result.reason = "the initial spline's spans start at fewer than 3 contour points";
-    return result;
-  }
-  int turns = 0;
-  for (int j = 0; j < count; ++j) {
-    const int from = spans[j].from, to = spans[(j + 1) % count].from;
-    turns += to < from;
-    spans[j].to = to;
-  }
-  if (turns != 1) {
-    result.reason = "the initial spline's spans do not follow the contour in order";
-    return result;
+  double kept = 0.0;
+  for (Span& span : spans) {
+    const int gap = ((span.to - span.from) % n + n) % n;
+    double worst = 0.0;
+    for (int d = 0; d <= (gap == 0 ? n : gap); ++d) worst = std::max(worst, distances[static_cast<std::size_t>((span.from + d) % n)]);
+    span.changed = span.changed || worst > tolerance_px;
+    if (!span.changed) kept = std::max(kept, worst);
   }
   refine(Fitter(contour, params), std::move(spans), params, result);
+  result.accuracy_px = std::max(result.accuracy_px, kept);
   return result;
 }
 

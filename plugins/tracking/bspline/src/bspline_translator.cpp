@@ -81,10 +81,14 @@ std::vector<double> initial_rotations(const vision::ObjectDescription& from, con
 // silhouette differ by noise, and continuity is then the right choice.
 constexpr double kClearlyBetter = 0.9;
 
-// The spline is sampled this finely to measure how far the contour is from it (as the set-up).
-constexpr int kReuseCheckSamplesPerSpan = 16;
-// A tracked spline refined to more than this times its set-up's control points is set up afresh.
-constexpr double kMaxTrackedGrowth = 1.25;
+// The spline is sampled this finely (px along it) to measure how far the contour is from it.
+constexpr double kReuseCheckSpacingPx = 1.0;
+// A tracked spline repaired to more than this times its set-up's control points per contour
+// point is set up afresh: repairs only add control points, and one twice as dense as a set-up
+// starts to follow the contour's pixel noise. (Per contour point: the contour grows as the
+// camera approaches, and a set-up on it would have as many more. A spline's cost in a cycle does
+// not grow with its control points: it is sampled by length or at fixed counts.)
+constexpr double kMaxTrackedGrowth = 2.0;
 
 // Lower is better: the residual, inflated when samples found no partner.
 double fit_score(const RegistrationResult& fit) { return (fit.rms_residual_px + 0.05) / std::max(fit.inliers, 1); }
@@ -118,49 +122,69 @@ BSplineTranslator::BSplineTranslator(BSplineTranslationParams params, std::share
   if (!cache_) cache_ = std::make_shared<SplineCache>(params_.cached_splines);
 }
 
-bool BSplineTranslator::fits_as_set_up(const ClosedBSpline& spline, const std::vector<cv::Point2d>& contour) const {
-  return params_.reuse_max_error_px > 0.0 &&
-         max_distance_to_spline(contour, spline, kReuseCheckSamplesPerSpan) <= params_.reuse_max_error_px;
-}
-
-std::optional<BSplineTranslator::Carried> BSplineTranslator::carried_spline(const vision::ObjectDescription& object) const {
+std::optional<BSplineTranslator::Carried> BSplineTranslator::registered_newest(
+    const vision::ObjectDescription& object) const {
   const auto newest = cache_->newest();
   if (!newest || params_.reuse_max_error_px <= 0.0) return std::nullopt;
   // Consecutive frames: centroid onto centroid, scale from the areas, no turn.
   const CachedSpline& last = *newest;
-  Carried carried{last.spline, last.set_up_control_points};
+  Carried carried{last.spline, last.set_up_density};
   const double scale = std::sqrt(object.moments.area_px2 / std::max(last.area_px2, 1e-9));
   const Similarity initial = Similarity::about(last.centroid, scale, 0.0, object.moments.centroid - last.centroid);
   carried.spline.transform(initial.linear(), initial.translation);
   const PolylineIndex contour(object.external().points);
   const RegistrationResult fit = register_to_contour(carried.spline, contour, params_.registration);
   if (!fit.ok || fit.rms_residual_px > params_.accept_rms_residual_px) return std::nullopt;
-  if (fits_as_set_up(carried.spline, object.external().points)) return carried;
+  return carried;
+}
+
+std::optional<BSplineTranslator::Carried> BSplineTranslator::fitted(const vision::ObjectDescription& object,
+                                                                     Carried carried) const {
+  if (params_.reuse_max_error_px <= 0.0) return std::nullopt;
+  const vision::Contour& contour = object.external();
+  std::vector<double> distances;
+  if (distances_to_spline(contour.points, carried.spline, distances, kReuseCheckSpacingPx) <= params_.reuse_max_error_px)
+    return carried;
   // Close, but the contour has changed somewhere (detail grows as the camera approaches): the
-  // set-up's refinement from the carried spline splits only the spans that no longer fit, until
-  // the spline has grown too far beyond its set-up.
-  SetupResult refined = refine_bspline(object.external(), carried.spline, params_.setup);
-  if (!refined.ok || !refined.accuracy_reached ||
-      refined.spline.control_point_count() > kMaxTrackedGrowth * carried.set_up_control_points)
+  // spans farther from it than the set-up's accuracy are refined to it, as a set-up would (a
+  // local repair, whose cost follows the change, not the contour), until the spline has grown
+  // too much denser than its set-up. A repair that leaves some span farther than
+  // reuse_max_error_px, but within max_setup_error_px (the bound a set-up is accepted at), is
+  // kept: the next translation from the next object finds that span off again and goes on
+  // refining it, so that a refinement too long for one cycle is spread over a few.
+  SetupResult repaired = repair_bspline(contour, carried.spline, distances, params_.setup.accuracy_px, params_.setup);
+  const double density = repaired.spline.control_point_count() / static_cast<double>(contour.point_count());
+  if (!repaired.ok || repaired.accuracy_px > params_.max_setup_error_px ||
+      density > kMaxTrackedGrowth * carried.set_up_density)
     return std::nullopt;
-  carried.spline = std::move(refined.spline);
+  carried.spline = std::move(repaired.spline);
   return carried;
 }
 
 std::shared_ptr<const CachedSpline> BSplineTranslator::remember(const vision::ObjectDescription& object,
-                                                                ClosedBSpline spline, int set_up_control_points) {
-  vision::Contour sampled = sampled_contour(spline, params_.sampling);
-  const bool set_up = set_up_control_points == 0;
-  const int lineage = set_up ? spline.control_point_count() : set_up_control_points;
+                                                                ClosedBSpline spline, double set_up_density,
+                                                                bool checked) {
+  // Only a checked spline carries RRP coordinates; a registered one is sampled once checked.
+  vision::Contour sampled = checked ? sampled_contour(spline, params_.sampling) : vision::Contour{};
+  const bool set_up = set_up_density == 0.0;
+  const double lineage =
+      set_up ? spline.control_point_count() / static_cast<double>(object.external().point_count()) : set_up_density;
   return cache_->insert({object.external().points, object.moments.centroid, object.moments.area_px2, std::move(spline),
-                         std::move(sampled), set_up, lineage});
+                         std::move(sampled), set_up, checked, lineage});
 }
 
 std::shared_ptr<const CachedSpline> BSplineTranslator::spline_for(const vision::ObjectDescription& object,
                                                                   std::string& reason) {
-  if (auto cached = cache_->find(object.external().points)) return cached;
-  if (auto carried = carried_spline(object))
-    return remember(object, std::move(carried->spline), carried->set_up_control_points);
+  const auto cached = cache_->find(object.external().points);
+  if (cached && cached->checked) return cached;
+  // A spline a translation registered onto this object, else the newest one carried onto it.
+  std::optional<Carried> carried;
+  if (cached && params_.reuse_max_error_px > 0.0)
+    carried = Carried{cached->spline, cached->set_up_density};
+  else
+    carried = registered_newest(object);
+  if (carried) carried = fitted(object, std::move(*carried));
+  if (carried) return remember(object, std::move(carried->spline), carried->set_up_density);
   SetupResult setup = set_up_bspline(object.external(), params_.setup);
   if (!setup.ok) {
     reason = "no B-spline could be set up on the old contour: " + setup.reason;
@@ -254,10 +278,11 @@ TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& gr
   result.note = note.str();
   finish_translation(grasp, object, result);
   if (!result.ok()) return result;
-  // The moved spline is the new object's, when it fits it as a set-up would: the next frame's
-  // translation of this grasp finds it instead of setting up a spline again.
-  if (!cache_->find(object.external().points) && fits_as_set_up(best, object.external().points))
-    remember(object, best, before->set_up_control_points);
+  // The moved spline is the new object's, to be checked against it (and refined where it no
+  // longer fits) only when a translation starts from this object: the next frame's translation
+  // of this grasp finds it instead of carrying or setting up a spline again.
+  if (best_fit.rms_residual_px <= params_.accept_rms_residual_px && !cache_->find(object.external().points))
+    remember(object, best, before->set_up_density, /*checked=*/false);
   last_spline_ = std::move(best);
   return result;
 }

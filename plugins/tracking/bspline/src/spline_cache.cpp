@@ -18,8 +18,12 @@ std::shared_ptr<const CachedSpline> SplineCache::newest() const {
 
 std::shared_ptr<const CachedSpline> SplineCache::insert(CachedSpline entry) {
   const std::lock_guard lock(mutex_);
-  for (const auto& known : entries_)
-    if (known->contour == entry.contour) return known;
+  for (auto known = entries_.begin(); known != entries_.end(); ++known) {
+    if ((*known)->contour != entry.contour) continue;
+    if ((*known)->checked || !entry.checked) return *known;
+    entries_.erase(known);  // the checked spline of this contour replaces the registered one
+    break;
+  }
   entries_.push_front(std::make_shared<const CachedSpline>(std::move(entry)));
   while (static_cast<int>(entries_.size()) > std::max(capacity_, 1)) entries_.pop_back();
   return entries_.front();

@@ -65,9 +65,28 @@ SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& pa
 // set up from scratch).
 SetupResult refine_bspline(const vision::Contour& contour, const ClosedBSpline& initial, const SetupParams& params = {});
 
+// A local repair: the same refinement, measuring and splitting only the spans whose contour
+// points include one farther than `tolerance_px` from `initial` (`distances`, one per contour
+// point, as distances_to_spline gives them) and the spans beside them; the others are taken as
+// they are. Its cost follows the part of the contour that moved away from the spline, not the
+// contour's length. accuracy_px is the largest distance of a contour point (measured on the
+// repaired spans, `distances` on the others); accuracy_reached says whether the repaired spans
+// reached the desired accuracy.
+SetupResult repair_bspline(const vision::Contour& contour, const ClosedBSpline& initial,
+                           const std::vector<double>& distances, double tolerance_px, const SetupParams& params = {});
+
 // Largest distance from a point of `points` to the closed polyline of `samples_per_span`
 // samples per span of the spline (px).
 double max_distance_to_spline(const std::vector<cv::Point2d>& points, const ClosedBSpline& spline,
                               int samples_per_span = 16);
+
+// Each point's distance to the spline (into `distances`), measured as above with each span
+// sampled at most `spacing_px` apart along it (and at most `max_samples_per_span` times): about
+// as many samples as the contour has pixels, however many short spans a jagged outline's spline
+// has (16 per span sampled a 3,000-point beetle's spline 12,000 times). Chords at most 1 px long
+// stay within a few hundredths of a pixel of the spline wherever it turns no tighter than a 2 px
+// radius. Returns the largest.
+double distances_to_spline(const std::vector<cv::Point2d>& points, const ClosedBSpline& spline,
+                           std::vector<double>& distances, double spacing_px = 1.0, int max_samples_per_span = 16);
 
 }  // namespace agarre::tracking

@@ -73,18 +73,19 @@ class BSplineTranslator final : public GraspTranslator {
   // The spline of `object`'s external contour (cached, carried or set up); null with `reason`
   // set.
   std::shared_ptr<const CachedSpline> spline_for(const vision::ObjectDescription& object, std::string& reason);
-  // The newest cached spline registered on `object` when it fits as a set-up would, or once
-  // refined where it does not (refine_bspline); else nullopt.
   struct Carried {
     ClosedBSpline spline;
-    int set_up_control_points = 0;  // of the set-up it descends from
+    double set_up_density = 0.0;  // of the set-up it descends from (CachedSpline)
   };
-  std::optional<Carried> carried_spline(const vision::ObjectDescription& object) const;
-  // Whether `spline` may stand for a set-up on `contour` (reuse_max_error_px).
-  bool fits_as_set_up(const ClosedBSpline& spline, const std::vector<cv::Point2d>& contour) const;
-  // `set_up_control_points`: of the set-up it descends from; 0: it is one.
+  // The newest cached spline registered onto `object` (centroid onto centroid, no turn), when
+  // the registration fits closely; else nullopt.
+  std::optional<Carried> registered_newest(const vision::ObjectDescription& object) const;
+  // `carried`, registered onto `object`, when it fits it as a set-up would, or once repaired
+  // where it does not (repair_bspline, within max_setup_error_px); else nullopt.
+  std::optional<Carried> fitted(const vision::ObjectDescription& object, Carried carried) const;
+  // `set_up_density`: of the set-up it descends from; 0: it is one. `checked`: see CachedSpline.
   std::shared_ptr<const CachedSpline> remember(const vision::ObjectDescription& object, ClosedBSpline spline,
-                                               int set_up_control_points = 0);
+                                               double set_up_density = 0.0, bool checked = true);
 
   BSplineTranslationParams params_;
   std::shared_ptr<SplineCache> cache_;

@@ -22,11 +22,17 @@ struct CachedSpline {
   cv::Point2d centroid;              // of the object, for the initial pose of a carried spline
   double area_px2 = 0.0;
   ClosedBSpline spline;
-  vision::Contour sampled;  // the samples that carry the RRP coordinates
+  vision::Contour sampled;  // the samples that carry the RRP coordinates (empty until checked)
   bool set_up = true;       // else tracked: registered on this contour from an earlier object's
-  // The control points of the set-up it descends from: a tracked spline refined again and again
-  // only gains control points, and is set up afresh once it has too many more.
-  int set_up_control_points = 0;
+  // Known to stand for a set-up on this contour (set up or refined on it, or checked against
+  // it). Else it was only registered onto it by a translation: it is checked, and refined if
+  // need be, when a translation starts from this object, so that a spline nothing translates
+  // from (the right image's) is never checked.
+  bool checked = true;
+  // Control points per contour point of the set-up it descends from: a tracked spline repaired
+  // again and again only gains control points, and is set up afresh once it is too much denser
+  // than its set-up (per contour point, since the contour grows as the camera approaches).
+  double set_up_density = 0.0;
 };
 
 class SplineCache {
@@ -38,7 +44,7 @@ class SplineCache {
   // The entry added last, or null.
   std::shared_ptr<const CachedSpline> newest() const;
   // Adds the entry (the oldest is dropped beyond the capacity), unless one of the same contour
-  // is there already: returns the one kept.
+  // is there already that is checked, or is not and neither is the entry: returns the one kept.
   std::shared_ptr<const CachedSpline> insert(CachedSpline entry);
 
  private:
