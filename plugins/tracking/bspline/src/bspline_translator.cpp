@@ -238,17 +238,22 @@ TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& gr
            fit.inliers >= params_.accept_inlier_fraction * params_.registration.samples;
   };
   const PolylineIndex new_contour(object.external().points);
-  for (const double angle : initial_rotations(old_object, object, params_.min_anisotropy)) {
+  // "No rotation" comes first, and between frames it is mostly the answer: the other rotations
+  // (signatures resampled, aligned and turned) are proposed only when it does not fit well.
+  std::vector<double> angles{0.0};
+  for (std::size_t k = 0; k < angles.size(); ++k) {
     ClosedBSpline moved = before->spline;
-    const Similarity initial = Similarity::about(c_old, scale, angle, c_new - c_old);
+    const Similarity initial = Similarity::about(c_old, scale, angles[k], c_new - c_old);
     moved.transform(initial.linear(), initial.translation);
     const RegistrationResult fit = register_to_contour(moved, new_contour, params_.registration);
     if (!fit.ok) {
       failures = fit.reason;
-      continue;
+    } else if (!best_fit.ok || fit_score(fit) < kClearlyBetter * fit_score(best_fit)) {
+      best = std::move(moved), best_fit = fit;
     }
-    if (!best_fit.ok || fit_score(fit) < kClearlyBetter * fit_score(best_fit)) best = std::move(moved), best_fit = fit;
     if (fits_well(best_fit)) break;  // the smallest rotation that fits this well is the answer
+    // Smallest first, so angles[0] is again the 0 just tried.
+    if (k == 0) angles = initial_rotations(old_object, object, params_.min_anisotropy);
   }
   if (!best_fit.ok || best_fit.rms_residual_px > params_.max_rms_residual_px) {
     std::ostringstream why;
