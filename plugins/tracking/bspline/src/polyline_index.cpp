@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace agarre::tracking {
 
@@ -37,28 +38,33 @@ PolylineIndex::PolylineIndex(std::span<const cv::Point2d> points) : points_(poin
   columns_ = static_cast<int>(width / cell_size_) + 1;
   rows_ = static_cast<int>(height / cell_size_) + 1;
 
-  // Two passes over the cells each segment crosses: count, then fill (compressed rows).
-  cell_start_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
-  const auto for_each_cell_of = [&](std::size_t i, auto&& use) {
-    const cv::Point2d a = points[i], b = points[(i + 1) % n];
-    const int ax = cell_x(a.x), ay = cell_y(a.y);
-    if (ax == cell_x(b.x) && ay == cell_y(b.y)) {  // most segments: within one cell
-      use(static_cast<std::size_t>(ay) * columns_ + ax);
-      return;
+  // The cells each segment crosses, as (cell, segment) pairs in segment order, then sorted into
+  // compressed rows. Each point's cell is computed once: most segments lie within one cell.
+  std::vector<int> point_cell(n);
+  for (std::size_t i = 0; i < n; ++i) point_cell[i] = cell_y(points[i].y) * columns_ + cell_x(points[i].x);
+  std::vector<std::pair<int, int>> entries;
+  entries.reserve(n + n / 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t next = i + 1 == n ? 0 : i + 1;
+    const int segment = static_cast<int>(i);
+    if (point_cell[i] == point_cell[next]) {
+      entries.emplace_back(point_cell[i], segment);
+      continue;
     }
+    const cv::Point2d a = points[i], b = points[next];
     const double segment_length = cv::norm(b - a);
     const cv::Point2d unit = segment_length > 0.0 ? (b - a) / segment_length : cv::Point2d(1.0, 0.0);
-    walk(a, unit, segment_length, [&](int cx, int cy, double) {
-      use(static_cast<std::size_t>(cy) * columns_ + cx);
+    walk(a, unit, 0.0, segment_length, [&](int cx, int cy, double) {
+      entries.emplace_back(cy * columns_ + cx, segment);
       return true;
     });
-  };
-  for (std::size_t i = 0; i < n; ++i) for_each_cell_of(i, [&](std::size_t c) { ++cell_start_[c + 1]; });
+  }
+  cell_start_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+  for (const auto& [c, segment] : entries) ++cell_start_[static_cast<std::size_t>(c) + 1];
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  segments_.resize(static_cast<std::size_t>(cell_start_.back()));
+  segments_.resize(entries.size());
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    for_each_cell_of(i, [&](std::size_t c) { segments_[static_cast<std::size_t>(fill[c]++)] = static_cast<int>(i); });
+  for (const auto& [c, segment] : entries) segments_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = segment;
 }
 
 int PolylineIndex::cell_x(double x) const {
@@ -74,9 +80,9 @@ std::span<const int> PolylineIndex::cell(int cx, int cy) const {
 }
 
 template <class Visit>
-void PolylineIndex::walk(cv::Point2d origin, cv::Point2d unit, double t_max, Visit&& visit) const {
+void PolylineIndex::walk(cv::Point2d origin, cv::Point2d unit, double t_min, double t_max, Visit&& visit) const {
   // Clip the ray to the grid's box (slabs), then step from cell to cell (Amanatides and Woo).
-  double t0 = 0.0, t1 = t_max;
+  double t0 = t_min, t1 = t_max;
   const double box[2][2] = {{low_.x, low_.x + columns_ * cell_size_}, {low_.y, low_.y + rows_ * cell_size_}};
   const double o[2] = {origin.x, origin.y}, d[2] = {unit.x, unit.y};
   for (int axis = 0; axis < 2; ++axis) {
@@ -177,13 +183,21 @@ std::optional<PolylineIndex::Crossing> PolylineIndex::nearest_crossing(cv::Point
     best_abs = std::abs(t);
     best = Crossing{i, along, t / norm};
   };
-  // Both halves of the line, each walked outwards until its cells lie beyond the best crossing.
-  for (const double sign : {1.0, -1.0})
-    walk(origin, sign * unit, best_abs, [&](int cx, int cy, double t_entry) {
-      if (t_entry > best_abs) return false;
-      for (const int i : cell(cx, cy)) consider(i);
-      return true;
-    });
+  // Both halves of the line, walked outwards together: each out to a reach, then the next
+  // stretch of each to twice the reach, until the reach passes the best crossing. Walking one
+  // half to the end first went as far as `range` (a quarter of a contour's size, for the set-up's
+  // normals) whenever the crossing was on the other side, as it is for half of them.
+  const auto visit = [&](int cx, int cy, double t_entry) {
+    if (t_entry > best_abs) return false;
+    for (const int i : cell(cx, cy)) consider(i);
+    return true;
+  };
+  for (double walked = 0.0, reach = cell_size_;; reach *= 2.0) {
+    const double until = std::min(reach, best_abs);
+    for (const double sign : {1.0, -1.0}) walk(origin, sign * unit, walked, until, visit);
+    if (until >= best_abs) break;  // every cell nearer than the best crossing was visited
+    walked = until;
+  }
   return best;
 }
 

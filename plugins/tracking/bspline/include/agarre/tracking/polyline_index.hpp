@@ -46,10 +46,10 @@ class PolylineIndex {
   int cell_x(double x) const;
   int cell_y(double y) const;
   std::span<const int> cell(int cx, int cy) const;
-  // Visits the cells the ray origin + t * unit (0 <= t <= t_max) passes through, nearest first;
-  // `visit(cx, cy, t_entry)` returns false to stop.
+  // Visits the cells the ray origin + t * unit (t_min <= t <= t_max) passes through, nearest
+  // first; `visit(cx, cy, t_entry)` returns false to stop.
   template <class Visit>
-  void walk(cv::Point2d origin, cv::Point2d unit, double t_max, Visit&& visit) const;
+  void walk(cv::Point2d origin, cv::Point2d unit, double t_min, double t_max, Visit&& visit) const;
 
   std::span<const cv::Point2d> points_;
   cv::Point2d low_;          // the grid's corner (the polyline's bounding box)
