@@ -147,16 +147,17 @@ std::optional<BSplineTranslator::Carried> BSplineTranslator::fitted(const vision
     return carried;
   // Close, but the contour has changed somewhere (detail grows as the camera approaches): the
   // spans farther from it than the set-up's accuracy are refined to it, as a set-up would (a
-  // local repair, whose cost follows the change, not the contour), until the spline has grown
-  // too much denser than its set-up. A repair that leaves some span farther than
-  // reuse_max_error_px, but within max_setup_error_px (the bound a set-up is accepted at), is
+  // local repair, whose cost follows the change, not the contour), until the spline is too much
+  // denser than its set-up: then it is set up afresh, without repairing it first. A repair may
+  // overshoot the density (the spline is set up afresh the next time it no longer fits: a repair
+  // and a set-up in the same cycle cost more than either), and one that leaves some span farther
+  // than reuse_max_error_px but within max_setup_error_px (the bound a set-up is accepted at) is
   // kept: the next translation from the next object finds that span off again and goes on
   // refining it, so that a refinement too long for one cycle is spread over a few.
+  const double density = carried.spline.control_point_count() / static_cast<double>(contour.point_count());
+  if (density > kMaxTrackedGrowth * carried.set_up_density) return std::nullopt;
   SetupResult repaired = repair_bspline(contour, carried.spline, distances, params_.setup.accuracy_px, params_.setup);
-  const double density = repaired.spline.control_point_count() / static_cast<double>(contour.point_count());
-  if (!repaired.ok || repaired.accuracy_px > params_.max_setup_error_px ||
-      density > kMaxTrackedGrowth * carried.set_up_density)
-    return std::nullopt;
+  if (!repaired.ok || repaired.accuracy_px > params_.max_setup_error_px) return std::nullopt;
   carried.spline = std::move(repaired.spline);
   return carried;
 }
