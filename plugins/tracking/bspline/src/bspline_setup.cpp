@@ -406,7 +406,10 @@ double distances_to_spline(const std::vector<cv::Point2d>& points, const ClosedB
   const PolylineIndex index(polyline);
   distances.resize(points.size());
   double worst = 0.0;
-  for (std::size_t i = 0; i < points.size(); ++i) worst = std::max(worst, distances[i] = index.nearest(points[i]).distance);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    distances[i] = index.nearest(points[i]).distance;
+    worst = std::max(worst, distances[i]);
+  }
   return worst;
 }
 
@@ -513,7 +516,8 @@ std::vector<Span> carried_spans(const vision::Contour& contour, const ClosedBSpl
   std::vector<int> offsets;
   for (const std::size_t j : distinct) offsets.push_back(wrap(knots[j] - knots[distinct.front()], n));
   const std::vector<std::size_t> in_order = longest_increasing(offsets);
-  if (static_cast<double>(distinct.size() - in_order.size()) > kMaxDroppedKnotFraction * static_cast<double>(distinct.size())) {
+  const auto dropped = static_cast<double>(distinct.size() - in_order.size());
+  if (dropped > kMaxDroppedKnotFraction * static_cast<double>(distinct.size())) {
     reason = "the initial spline's spans do not follow the contour in order";
     return {};
   }
@@ -565,7 +569,8 @@ SetupResult repair_bspline(const vision::Contour& contour, const ClosedBSpline& 
   for (Span& span : spans) {
     const int gap = ((span.to - span.from) % n + n) % n;
     double worst = 0.0;
-    for (int d = 0; d <= (gap == 0 ? n : gap); ++d) worst = std::max(worst, distances[static_cast<std::size_t>((span.from + d) % n)]);
+    for (int d = 0; d <= (gap == 0 ? n : gap); ++d)
+      worst = std::max(worst, distances[static_cast<std::size_t>((span.from + d) % n)]);
     span.changed = span.changed || worst > tolerance_px;
     if (!span.changed) kept = std::max(kept, worst);
   }

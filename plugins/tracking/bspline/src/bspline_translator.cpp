@@ -143,8 +143,8 @@ std::optional<BSplineTranslator::Carried> BSplineTranslator::fitted(const vision
   if (params_.reuse_max_error_px <= 0.0) return std::nullopt;
   const vision::Contour& contour = object.external();
   std::vector<double> distances;
-  if (distances_to_spline(contour.points, carried.spline, distances, kReuseCheckSpacingPx) <= params_.reuse_max_error_px)
-    return carried;
+  const double worst = distances_to_spline(contour.points, carried.spline, distances, kReuseCheckSpacingPx);
+  if (worst <= params_.reuse_max_error_px) return carried;
   // Close, but the contour has changed somewhere (detail grows as the camera approaches): the
   // spans farther from it than the set-up's accuracy are refined to it, as a set-up would (a
   // local repair, whose cost follows the change, not the contour), until the spline is too much

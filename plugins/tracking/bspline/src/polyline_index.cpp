@@ -64,7 +64,8 @@ PolylineIndex::PolylineIndex(std::span<const cv::Point2d> points) : points_(poin
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   segments_.resize(entries.size());
   std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (const auto& [c, segment] : entries) segments_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = segment;
+  for (const auto& [c, segment] : entries)
+    segments_[static_cast<std::size_t>(fill[static_cast<std::size_t>(c)]++)] = segment;
 }
 
 int PolylineIndex::cell_x(double x) const {
