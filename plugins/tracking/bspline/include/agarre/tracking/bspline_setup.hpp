@@ -60,9 +60,9 @@ SetupResult set_up_bspline(const vision::Contour& contour, const SetupParams& pa
 // The refinement of §4.4.2 started from `initial` instead of the characteristic points: a spline
 // carried onto this contour from an earlier one (registered, so close to it), whose spans are
 // split only where the contour now departs from it. Each span keeps its control point, its knot
-// being the contour point nearest to where it starts (spans whose knots coincide are dropped);
-// ok = false, with a reason, when those knots do not run once round the contour in order (then
-// set up from scratch).
+// being the contour point nearest to where it starts (spans whose knots coincide are dropped, and
+// so are those whose knots fall out of order, up to a tenth of them); ok = false, with a reason,
+// when more do not run once round the contour in order (then set up from scratch).
 SetupResult refine_bspline(const vision::Contour& contour, const ClosedBSpline& initial, const SetupParams& params = {});
 
 // A local repair: the same refinement, measuring and splitting only the spans whose contour
