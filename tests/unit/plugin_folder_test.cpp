@@ -63,3 +63,16 @@ TEST_CASE("a plugin folder that does not exist is reported", "[plugins]") {
   host.discover(diags);
   CHECK(diags.str() == "/no/such/plugin/folder: warning: the plugin folder does not exist\n");
 }
+
+TEST_CASE("a symlink in a plugin folder to a file that is no library is told as such", "[plugins]") {
+  const fs::path dir = test::scratch_dir("plugins_symlink");
+  const std::string text = test::write_file(dir.string() + "/notes.txt", "not a library\n");
+  fs::create_directories(dir / "plugins");
+  fs::create_symlink(text, dir / "plugins" / "fake.so");
+  PluginHost host;
+  host.add_search_path(dir / "plugins");
+  Diagnostics diags;
+  host.discover(diags);
+  CHECK_THAT(diags.str(), Catch::Contains("fake.so: warning: plugin library not loaded: cannot load"));
+  CHECK_THAT(diags.str(), !Catch::Contains("not in a plugin search path"));
+}

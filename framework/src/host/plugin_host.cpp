@@ -116,8 +116,11 @@ void PluginHost::add_program_paths(const fs::path& program_dir) {
 }
 
 bool PluginHost::on_search_path(const fs::path& file) const {
+  // The folder the file is listed in, not where a symlink points: a link in a plugin folder to
+  // something that is not a library must be told as such when it is loaded, not as "not on the
+  // search path".
   std::error_code ec;
-  const fs::path parent = fs::weakly_canonical(file, ec).parent_path();
+  const fs::path parent = fs::weakly_canonical(fs::absolute(file, ec).parent_path(), ec);
   return std::find(search_paths_.begin(), search_paths_.end(), parent) != search_paths_.end();
 }
 
@@ -243,7 +246,7 @@ std::optional<std::string> PluginHost::load_library(const fs::path& file_in, boo
     it->error = why;
     return why;
   };
-  if (!anywhere && !on_search_path(file))
+  if (!anywhere && !on_search_path(file_in))
     return refuse("it is not in a plugin search path directory (search path: " + search_path_text() + ")");
 
   LibraryRecord record;
@@ -261,7 +264,7 @@ std::optional<std::string> PluginHost::load_library(const fs::path& file_in, boo
 std::variant<StagedLibrary, std::string> PluginHost::stage_library(const fs::path& file_in) const {
   std::error_code ec;
   const fs::path file = fs::weakly_canonical(file_in, ec);
-  if (!on_search_path(file))
+  if (!on_search_path(file_in))
     return "'" + file.string() + "' is not in a plugin search path directory (search path: " + search_path_text() +
            "): only libraries on the search path are loaded";
   if (!fs::is_regular_file(file, ec)) return "'" + file.string() + "' does not exist or is not a file";

@@ -230,10 +230,13 @@ SceneLoad parse_scene(const std::string& text, const std::string& source_name, c
 }
 
 SceneLoad load_scene_file(const fs::path& file) {
+  std::error_code ec;
+  const bool exists = fs::exists(file, ec);
   std::ifstream in(file, std::ios::binary);
-  if (!in) {
+  if (!in || !fs::is_regular_file(file, ec)) {
     SceneLoad out;
-    out.errors.push_back(file.string() + ": error: cannot read the scene file");
+    out.errors.push_back(file.string() + ": error: cannot read the scene file (" +
+                         (!exists ? std::string("no such file") : fs::is_directory(file, ec) ? "it is a folder" : "not readable") + ")");
     return out;
   }
   std::ostringstream text;
