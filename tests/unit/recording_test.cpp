@@ -90,7 +90,7 @@ TEST_CASE("bad recording files are refused with the file named", "[recording]") 
   }
   std::ofstream(dir + "/cut.agrec", std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 4);
   RecordingReader r(dir + "/cut.agrec");
-  CHECK_THROWS_WITH(r.next(), "'" + dir + "/cut.agrec': truncated value at cycle 0");
+  CHECK_THROWS_WITH(r.next(), "'" + dir + "/cut.agrec': the value at cycle 0 claims 8 bytes, and the file has 4 left (truncated or corrupt)");
   // A file cut inside the next record's first field is not a clean end either.
   std::ofstream(dir + "/cut2.agrec", std::ios::binary | std::ios::trunc) << bytes << std::string("\x01\x02\x03", 3);
   RecordingReader r2(dir + "/cut2.agrec");

@@ -60,8 +60,10 @@ void RecordingWriter::write(const SlotBase& slot, std::uint64_t cycle, double ti
 }
 
 RecordingReader::RecordingReader(const std::string& path) : path_(path) {
-  in_.open(path, std::ios::binary);
+  in_.open(path, std::ios::binary | std::ios::ate);
   if (!in_) throw std::runtime_error("cannot open recording file '" + path + "'");
+  file_size_ = static_cast<std::uint64_t>(in_.tellg());
+  in_.seekg(0);
   char magic[8];
   if (!in_.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof magic) != 0)
     throw std::runtime_error("'" + path + "' is not an agarre recording (bad magic bytes)");
@@ -94,6 +96,12 @@ std::optional<RecordedValue> RecordingReader::next() {
   if (!get(in_, v.time_s) || !get(in_, present) || !get(in_, n) || n > kMaxValue)
     throw std::runtime_error("'" + path_ + "': truncated record after cycle " + std::to_string(v.cycle));
   v.present = present != 0;
+  // Checked against what the file still holds before anything is allocated (a corrupt length
+  // would otherwise reserve up to 1 GiB per record).
+  const auto left = file_size_ - static_cast<std::uint64_t>(in_.tellg());
+  if (n > left)
+    throw std::runtime_error("'" + path_ + "': the value at cycle " + std::to_string(v.cycle) + " claims " + std::to_string(n) +
+                             " bytes, and the file has " + std::to_string(left) + " left (truncated or corrupt)");
   v.bytes.resize(n);
   if (n && !in_.read(reinterpret_cast<char*>(v.bytes.data()), n))
     throw std::runtime_error("'" + path_ + "': truncated value at cycle " + std::to_string(v.cycle));

@@ -55,6 +55,7 @@ class RecordingReader {
   std::ifstream in_;
   RecordingHeader header_;
   std::streampos first_record_;
+  std::uint64_t file_size_ = 0;
 };
 
 }  // namespace agarre
