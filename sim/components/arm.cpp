@@ -23,6 +23,10 @@ class Arm final : public SimComponent {
     declare_parameter("max_angular_radps", max_angular_, 1.5, "Commands turning faster than this are scaled down")
         .range(0.0, 50.0)
         .units("rad/s");
+    declare_parameter("refuse_factor", refuse_factor_, 4.0,
+                      "A command faster than this many times max_linear_mps or max_angular_radps is refused (the arm stands "
+                      "still and reports it), not scaled: no control law asks for that, a corrupted value does")
+        .range(1.0, 1e6);
     declare_parameter("command_timeout_s", command_timeout_s_, 0.2,
                       "A command older than this (its stamp, e.g. a stale value repeated) is not followed: the arm stands "
                       "still, as a real arm controller stops when its commands stop coming; 0: no timeout")
@@ -59,6 +63,10 @@ class Arm final : public SimComponent {
       if (!screw.linear_m_s.allFinite() || !screw.angular_rad_s.allFinite()) {
         screw = {};
         status = "bad_command: non-finite velocity; holding still";
+      } else if (screw.linear_m_s.norm() > refuse_factor_ * max_linear_ || screw.angular_rad_s.norm() > refuse_factor_ * max_angular_) {
+        status = "bad_command: " + std::to_string(screw.linear_m_s.norm()) + " m/s, " + std::to_string(screw.angular_rad_s.norm()) +
+                 " rad/s is more than " + std::to_string(refuse_factor_) + " times the arm's limits; holding still";
+        screw = {};
       }
     }
     // A refused command is the arm's failure, as a real arm's driver reports an error: the
@@ -113,7 +121,7 @@ class Arm final : public SimComponent {
   Output<std::string>& status_ = declare_output<std::string>(
       "status", "ok, no_command, command_timeout, limited, saturated, damped, joint_limit or bad_command, then ': ' and a sentence");
 
-  double max_linear_ = 0.25, max_angular_ = 1.5, command_timeout_s_ = 0.2;
+  double max_linear_ = 0.25, max_angular_ = 1.5, command_timeout_s_ = 0.2, refuse_factor_ = 4.0;
 };
 
 }  // namespace agarre::sim

@@ -29,8 +29,9 @@ catch_discover_tests(agarre_fault_plan_tests TEST_PREFIX "faults: ")
 # Faulty missions (about 5 to 20 s each): the one that matters most per part of the chain.
 #   the arm's command throws while the object is held: the stop keeps holding it;
 #   the arm's command turns NaN during the approach: the arm stands still, the mission stops;
-#   the tracker hangs: its steps overrun the deadline and the mission stops, naming it.
-foreach(case "lift;arm command;throw" "approach;arm command;nan" "approach;tracker;hang")
+#   the tracker hangs: its steps overrun the deadline and the mission stops, naming it;
+#   the arm's command becomes absurd (1e6 m/s): the arm refuses it rather than scaling it down.
+foreach(case "lift;arm command;throw" "approach;arm command;nan" "approach;tracker;hang" "approach;arm command;absurd")
   list(GET case 0 moment)
   list(GET case 1 point)
   list(GET case 2 kind)

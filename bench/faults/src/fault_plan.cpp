@@ -100,6 +100,22 @@ TaskText fault_task(const fs::path& task_file, const FaultCase& c) {
   splice->SetAttribute("output", c.point.output.c_str());
   splice->SetAttribute("through", "fault");
   task->InsertEndChild(splice);
+  // The verdict's own record of where the arm really is (sim.ground_truth), since the fault may
+  // be spliced into the arm's pose that the mission's series logs.
+  tinyxml2::XMLElement* log = doc.NewElement("component");
+  log->SetAttribute("id", "verdict_log");
+  log->SetAttribute("type", "mission.csv_log");
+  for (const auto& [name, value] : std::vector<std::pair<const char*, const char*>>{{"file", "${out}/truth.csv"}, {"names", "tcp"}, {"sizes", "7"}}) {
+    tinyxml2::XMLElement* p = doc.NewElement("param");
+    p->SetAttribute("name", name);
+    p->SetAttribute("value", value);
+    log->InsertEndChild(p);
+  }
+  task->InsertEndChild(log);
+  tinyxml2::XMLElement* wire = doc.NewElement("connect");
+  wire->SetAttribute("from", "truth.tcp_pose");
+  wire->SetAttribute("to", "verdict_log.v0");
+  task->InsertEndChild(wire);
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);
   return {printer.CStr(), ""};

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -35,21 +36,55 @@ double number(const std::vector<std::string>& row, int column, bool* written = n
   }
 }
 
+using Rows = std::vector<std::vector<std::string>>;
+
+// The tcp's displacement over the last 5 rows (tcp_0..2 columns), mm.
+template <class At>
+double last_motion_mm(const Rows& rows, const At& at) {
+  if (rows.empty()) return 0.0;
+  const auto& last = rows.back();
+  const auto& before = rows[rows.size() >= 6 ? rows.size() - 6 : 0];
+  double d2 = 0.0;
+  for (const char* c : {"tcp_0", "tcp_1", "tcp_2"}) d2 += std::pow(number(last, at(c)) - number(before, at(c)), 2);
+  return std::sqrt(d2) * 1e3;
+}
+
+// A csv_log file: its column index by name and its rows.
+struct Csv {
+  std::map<std::string, int> columns;
+  Rows rows;
+  int at(const char* name) const {
+    auto it = columns.find(name);
+    return it == columns.end() ? -1 : it->second;
+  }
+};
+
+std::optional<Csv> read_csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) return std::nullopt;
+  Csv c;
+  const auto header = cells(line);
+  for (std::size_t k = 0; k < header.size(); ++k) c.columns[header[k]] = static_cast<int>(k);
+  while (std::getline(in, line))
+    if (!line.empty()) c.rows.push_back(cells(line));
+  return c;
+}
+
 }  // namespace
+
+double truth_motion_mm(const fs::path& truth_csv) {
+  const auto c = read_csv(truth_csv);
+  if (!c) return -1.0;
+  return last_motion_mm(c->rows, [&](const char* n) { return c->at(n); });
+}
 
 SeriesFacts read_series(const fs::path& csv, double fault_from_s) {
   SeriesFacts f;
-  std::ifstream in(csv);
-  std::string line;
-  if (!in || !std::getline(in, line)) return f;
-  std::map<std::string, int> col;
-  const auto header = cells(line);
-  for (std::size_t k = 0; k < header.size(); ++k) col[header[k]] = static_cast<int>(k);
-  const auto at = [&](const char* name) { return col.count(name) ? col[name] : -1; };
-  std::vector<std::vector<std::string>> rows;
-  while (std::getline(in, line))
-    if (!line.empty()) rows.push_back(cells(line));
-  if (rows.empty()) return f;
+  const auto c = read_csv(csv);
+  if (!c || c->rows.empty()) return f;
+  const Rows& rows = c->rows;
+  const auto at = [&](const char* name) { return c->at(name); };
   f.read = true;
   const double table_z = number(rows.front(), at("object_2"));
   bool fault_seen = false;
@@ -67,10 +102,7 @@ SeriesFacts read_series(const fs::path& csv, double fault_from_s) {
     }
   }
   const auto& last = rows.back();
-  const auto& before = rows[rows.size() >= 6 ? rows.size() - 6 : 0];
-  double d2 = 0.0;
-  for (const char* c : {"tcp_0", "tcp_1", "tcp_2"}) d2 += std::pow(number(last, at(c)) - number(before, at(c)), 2);
-  f.arm_motion_last_mm = std::sqrt(d2) * 1e3;
+  f.arm_motion_last_mm = last_motion_mm(rows, at);
   f.object_height_end_mm = (number(last, at("object_2")) - table_z) * 1e3;
   f.held_at_end = f.object_height_end_mm > 20.0;
   return f;
@@ -97,6 +129,8 @@ FaultVerdict judge(const fs::path& report, const fs::path& series, double fault_
     return v;
   }
   v.series = read_series(series, fault_from_s);
+  // Where the arm really is, when the run logged it (the series' pose may be the faulty one).
+  if (const double truth = truth_motion_mm(series.parent_path() / "truth.csv"); truth >= 0.0) v.series.arm_motion_last_mm = truth;
   std::vector<std::string> wrong;
   if (v.outcome == "unfinished") wrong.push_back("the mission did not end");
   if (!v.series.read) wrong.push_back("no series");

@@ -14,8 +14,13 @@ GuardResult guard_workspace(const Screw& command, const Eigen::Isometry3d& pose,
   static constexpr const char* kAxis[] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     const bool below = p[i] < box.min_m[i], above = p[i] > box.max_m[i];
-    out.outside = out.outside || p[i] < box.min_m[i] - box.outside_tolerance_m ||
-                  p[i] > box.max_m[i] + box.outside_tolerance_m;
+    if (p[i] < box.min_m[i] - box.outside_tolerance_m || p[i] > box.max_m[i] + box.outside_tolerance_m) {
+      // Said even when the command is not clipped (it moves back in): the stop must name why.
+      out.outside = true;
+      out.reason += std::string(out.reason.empty() ? "" : "; ") + "tcp " + kAxis[i] + " = " + std::to_string(p[i]) +
+                    " m is outside [" + std::to_string(box.min_m[i]) + ", " + std::to_string(box.max_m[i]) + "] m by more than " +
+                    std::to_string(box.outside_tolerance_m) + " m";
+    }
     // Moving back in is allowed; moving further out is not, nor, inside, past a face within a period.
     double allowed = v_world[i];
     if (below) allowed = std::max(allowed, 0.0);
