@@ -19,6 +19,10 @@ class LiftVerify final : public Component {
     declare_parameter("max_linear_m_s", gains_.max_linear_m_s, 0.05, "Speed limit of the lift").range(0.001, 1.0).units("m/s");
     declare_parameter("hold_s", hold_s_, 2.0, "How long to hold the object still after the lift").range(0.0, 600.0).units("s");
     declare_parameter("max_lost_cycles", max_lost_cycles_, 2, "Cycles in a row without holding that count as a slip").range(0, 1000);
+    declare_parameter("max_silent_cycles", max_silent_cycles_, 5,
+                      "Cycles in a row with no contact reading at all (absent, not false) after which the step fails: a silent "
+                      "sensor is a fault, not a slip")
+        .range(0, 1000);
   }
 
   void step(const StepContext& ctx) override {
@@ -29,15 +33,28 @@ class LiftVerify final : public Component {
       goal_.translation().z() += lift_m_;
       lifted_at_s_.reset();
       lost_ = 0;
+      silent_ = 0;
+      seen_reading_ = false;
       finished_ = false;
     }
-    const bool holding = holding_.get() && *holding_.get();
+    // The gripper's own status is a second opinion: one lying sensor neither fakes a slip (which
+    // would reopen the fingers and drop the object) nor hides one the other sees.
+    const bool gripper_holds = gripper_status_.get() && gripper_status_.get()->find(": holding") != std::string::npos;
+    const bool holding = (holding_.get() && *holding_.get()) || gripper_holds;
     const std::string what = touched_.get() && !touched_.get()->empty() ? "'" + *touched_.get() + "'" : "the object";
     velocity_.write() = to_vector(screw_towards(*pose, goal_, gains_));
     if (finished_) {
       status_.write() = "verified: " + what + " held";
       return;
     }
+    // No reading at all is the sensor's failure, not a slip: a slip would reopen the fingers
+    // and drop the object; a failure stops the mission, and the stop keeps holding.
+    if (holding_.get()) seen_reading_ = true;
+    silent_ = holding_.get() ? 0 : silent_ + 1;
+    if (seen_reading_ && silent_ > max_silent_cycles_)
+      throw std::runtime_error("the finger contacts have given no reading for " + std::to_string(silent_) +
+                               " cycles (max_silent_cycles " + std::to_string(max_silent_cycles_) + "): the sensor is silent");
+    if (!holding_.get() && seen_reading_ && !gripper_holds) return;  // wait for a reading: no slip counted
     lost_ = holding ? 0 : lost_ + 1;
     if (lost_ > max_lost_cycles_) {
       ctx.raise("slipped", what + " left the fingers " + (lifted_at_s_ ? "while held up" : "during the lift"));
@@ -57,6 +74,8 @@ class LiftVerify final : public Component {
   Input<std::vector<double>>& tcp_pose_ =
       declare_input<std::vector<double>>("tcp_pose", "The tool pose [x y z qx qy qz qw] in the world");
   Input<bool>& holding_ = declare_input<bool>("holding", "Both fingers press the object (sim.finger_contacts)", Presence::optional);
+  Input<std::string>& gripper_status_ = declare_input<std::string>(
+      "gripper_status", "The gripper's status (sim.gripper): '...: holding' counts as held too", Presence::optional);
   Input<std::string>& touched_ = declare_input<std::string>("touched", "Name of the object held, for the messages", Presence::optional);
   Output<std::vector<double>>& velocity_ =
       declare_output<std::vector<double>>("velocity", "The tcp screw [vx vy vz wx wy wz] in the end-effector frame");
@@ -64,6 +83,9 @@ class LiftVerify final : public Component {
 
   double lift_m_, hold_s_;
   int max_lost_cycles_;
+  int max_silent_cycles_ = 5;
+  int silent_ = 0;
+  bool seen_reading_ = false;  // the sensor has spoken in this visit: its silence is then a failure
   MotionGains gains_;
   VisitTracker visit_;
   Eigen::Isometry3d goal_ = Eigen::Isometry3d::Identity();

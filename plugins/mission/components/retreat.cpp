@@ -31,7 +31,13 @@ class Retreat final : public Component {
 
   void step(const StepContext& ctx) override {
     if (visit_.begin(ctx.cycle())) {
-      const bool holding = holding_.get() && *holding_.get();
+      // Two independent signals, so that a stop does not depend on the part that failed: the
+      // finger contacts (holding) and the gripper's own status ("...: holding 'x'"). An object
+      // is taken as held when either says so, or when the contacts say nothing at all (a
+      // silent sensor must not make the stop open the fingers in mid-air).
+      const bool contacts_hold = holding_.get() ? *holding_.get() : holding_.connected();
+      const bool gripper_holds = gripper_status_.get() && gripper_status_.get()->find(": holding") != std::string::npos;
+      const bool holding = contacts_hold || gripper_holds;
       command_ = holding && holding_command_ != "same" ? holding_command_ : gripper_command_;
       held_at_start_ = holding;
       goal_set_ = false;
@@ -67,7 +73,10 @@ class Retreat final : public Component {
   Input<std::vector<double>>& tcp_pose_ =
       declare_input<std::vector<double>>("tcp_pose", "The tool pose [x y z qx qy qz qw] in the world", Presence::optional);
   Input<bool>& holding_ =
-      declare_input<bool>("holding", "Both fingers press an object (sim.finger_contacts)", Presence::optional);
+      declare_input<bool>("holding", "Both fingers press an object (sim.finger_contacts); connected but absent counts as holding",
+                          Presence::optional);
+  Input<std::string>& gripper_status_ = declare_input<std::string>(
+      "gripper_status", "The gripper's status (sim.gripper): '...: holding' also counts as holding", Presence::optional);
   Output<std::vector<double>>& velocity_ =
       declare_output<std::vector<double>>("velocity", "The tcp screw [vx vy vz wx wy wz] in the end-effector frame");
   Output<std::string>& gripper_ = declare_output<std::string>("gripper", "The gripper command");
