@@ -18,7 +18,7 @@
          doc="The tool pose [x y z qx qy qz qw] in the world (connect with delay=1: the arm's own output)"/>
   <input name="view_pose" to="close.view_pose" doc="The tool pose, delay=1 (the pose the last grasp points were seen from)"/>
   <input name="holding" to="close.holding lift.holding halt.holding" doc="Both fingers press the object (sim.finger_contacts)"/>
-  <input name="gripper_status" to="lift.gripper_status halt.gripper_status" doc="The gripper's status (sim.gripper): the lift's and the safe stop's second opinion on whether an object is held"/>
+  <input name="gripper_status" to="lift.gripper_status halt.gripper_status" doc="The gripper's status (sim.gripper, connect with delay=1): the lift's and the safe stop's second opinion on whether an object is held"/>
   <input name="table_contact" to="close.table_contact guard.table_contact" doc="A finger touches the table"/>
   <input name="touched" to="lift.touched close.touched" doc="Name of the object held or touched"/>
   <input name="width_m" to="close.width_m" doc="The gripper's opening (sim.gripper's width_m)"/>

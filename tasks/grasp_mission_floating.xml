@@ -46,7 +46,7 @@
   <connect from="arm.tcp_pose" to="mission.tcp_pose" delay="1"/>
   <connect from="arm.tcp_pose" to="mission.view_pose" delay="1"/>
   <connect from="contacts.holding" to="mission.holding"/>
-  <connect from="gripper.status" to="mission.gripper_status"/>
+  <connect from="gripper.status" to="mission.gripper_status" delay="1"/>
   <connect from="contacts.table_contact" to="mission.table_contact"/>
   <connect from="contacts.touched" to="mission.touched"/>
   <connect from="contacts.left_force_n" to="mission.left_force_n"/>
