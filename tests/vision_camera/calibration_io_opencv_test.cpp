@@ -138,6 +138,11 @@ TEST_CASE("OpenCV reader: malformed documents", "[io][opencv][errors]") {
   const std::string binary(elf, sizeof elf - 1);
   CHECK_FALSE(parse_opencv_camera(binary, "calib.yaml").ok());
   CHECK(parse_opencv_camera(binary, "calib.yaml").errors().size() == 1);
+  // OpenCV 4.6's YAML parser never returns on these (found by the calibration fuzz target).
+  CHECK(errors_of("%YAML:1.0\n----/\nR\nM\n") ==
+        Strings{"calib.yaml:2: syntax error: '----/' is not a YAML document marker ('---' alone or followed by a space)"});
+  CHECK(errors_of("----x\na\nb\n") ==
+        Strings{"calib.yaml:1: syntax error: '----x' is not a YAML document marker ('---' alone or followed by a space)"});
 }
 
 TEST_CASE("OpenCV reader: missing and mistyped fields", "[io][opencv][errors]") {

@@ -1,3 +1,4 @@
+#include <cctype>
 #include "filestorage_fields.hpp"
 
 #include <tinyxml2.h>
@@ -103,6 +104,22 @@ std::unique_ptr<cv::FileStorage> open_file_storage(const std::string& text, Diag
     if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
       sink.error("malformed XML: " + describe_xml_error(doc), doc.ErrorLineNum());
       return nullptr;
+    }
+  }
+  if (lead != '<' && lead != '{') {
+    // OpenCV 4.6's YAML parser never returns on a line of three dashes followed at once by
+    // another character ("----x", "----/") when two more lines follow (found by
+    // tests/fuzz/calibration_fuzz.cpp). No calibration file has such a line: refused here.
+    std::size_t line_start = 0;
+    for (int line = 1; line_start < text.size(); ++line) {
+      const std::size_t end = std::min(text.find('\n', line_start), text.size());
+      if (text.compare(line_start, 3, "---") == 0 && line_start + 3 < end && !std::isspace(static_cast<unsigned char>(text[line_start + 3]))) {
+        sink.error("syntax error: '" + text.substr(line_start, std::min<std::size_t>(end - line_start, 20)) +
+                       "' is not a YAML document marker ('---' alone or followed by a space)",
+                   line);
+        return nullptr;
+      }
+      line_start = end + 1;
     }
   }
   auto fs = std::make_unique<cv::FileStorage>();
