@@ -26,6 +26,7 @@
   <output name="right_target" from="generator.right_points" doc="Target grasp points in the right image"/>
   <param name="translation" to="tracker.translation stereo.translation" default="moments" doc="moments, homography or bspline (grasp tracking and stereo translation)"/>
   <param name="max_opening_m" to="tracker.max_opening_m" default="0.09" doc="Largest grasp searched on the object (m), projected at its depth; below the landmark segment's 105 mm, so that a long object is grasped across, not along; 0: no limit"/>
+  <param name="finger_pads" to="tracker.finger_pads" default="true" doc="Keep only grasps whose 20 mm finger pads, coming down 7 mm outside each contact, meet the object at the contacts alone (docs/grasp-search.md, Finger pads); false: the thesis's contact points alone"/>
   <param name="disparity_max_shift_px" to="stereo.disparity_max_shift_px" default="15" doc="Right grasp points checked against the left ones carried by the centroids' disparity (0: off)"/>
   <param name="lost_after_s" to="law.lost_after_s" default="3" doc="The law raises lost after this long without a target (0: never)"/>
   <param name="landmark" to="generator.landmark" default="plugins/control/data/sim_grasp_landmark.xml" doc="Landmark file (scripts/make_sim_landmark.sh)"/>

@@ -9,6 +9,7 @@ add_executable(agarre_grasp_search_tests
   evaluation_test.cpp
   search_test.cpp
   facing_point_test.cpp
+  finger_pads_test.cpp
   description_test.cpp
   degenerate_test.cpp
   brute_force_test.cpp
@@ -19,7 +20,7 @@ target_link_libraries(agarre_grasp_search_tests PRIVATE agarre_catch_main
   agarre::grasp_search opencv_imgcodecs opencv_imgproc Catch2::Catch2)
 # The MPEG-7 silhouettes (AGARRE_MPEG7_DIR, an absolute path): only on the file that reads them
 # (cmake/AgarrePathDefinitions.cmake).
-agarre_path_definitions(agarre_grasp_search_tests SOURCES brute_force_test.cpp pairs_test.cpp
+agarre_path_definitions(agarre_grasp_search_tests SOURCES brute_force_test.cpp pairs_test.cpp finger_pads_test.cpp
   DEFINITIONS AGARRE_MPEG7_DIR="${AGARRE_MPEG7_DIR}")
 agarre_set_warnings(agarre_grasp_search_tests)
 catch_discover_tests(agarre_grasp_search_tests TEST_PREFIX "grasp search: ")

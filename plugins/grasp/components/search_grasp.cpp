@@ -61,6 +61,7 @@ class SearchGrasp final : public Component {
       std::snprintf(text, sizeof text, ", learned P(held) %.2f", learned->probability(best, context));
       line += text;
     }
+    if (!result_.note.empty()) line += "; " + result_.note;
     summarize(*result_.best, best, grasp_.write_at(time_s));
     found_ = true;
     failures_.succeeded();

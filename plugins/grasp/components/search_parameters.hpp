@@ -26,15 +26,25 @@ struct SearchParameterValues {
   double depth_m = 1.0;
   double focal_length_px = 666.67;
   double max_opening_m = 0.0;  // 0: the opening is max_opening_px
+  double pad_width_m = 0.02;   // the finger pads' footprint (params.check_finger_pads), on the object
+  double pad_thickness_m = 0.01;
+  double pad_clearance_m = 0.007;
   std::string quality_model;   // a learned quality's data file; empty: the hand-set weights
 
   // The gripper with its largest opening projected at `depth` when max_opening_m is set (the
-  // object grows on the image as the camera approaches it), else the resolved one.
+  // object grows on the image as the camera approaches it), and its pads when they are checked;
+  // else the resolved one.
   GripperModel gripper_at_depth(double depth) const {
     GripperModel gripper = params.evaluation.gripper;
     if (max_opening_m > 0.0) gripper.max_opening_px = projected_width_px(max_opening_m, depth, focal_length_px);
+    if (params.check_finger_pads) {
+      gripper.pad_width_px = projected_width_px(pad_width_m, depth, focal_length_px);
+      gripper.pad_reach_px = projected_width_px(pad_clearance_m + pad_thickness_m, depth, focal_length_px);
+    }
     return gripper;
   }
+  // Whether the gripper seen on the image changes with the object's depth.
+  bool follows_depth() const { return max_opening_m > 0.0 || params.check_finger_pads; }
 
   // Fills the derived fields of `params` and validates it; the library's message, in the
   // parameters' names, when a value is refused.
@@ -148,6 +158,23 @@ void declare_search_parameters(Declare&& declare, SearchParameterValues& v) {
   declare("facing_point_contacts", v.params.facing_point_contacts, false,
           "When no two regions give a feasible grasp, pair each region with the contour's point facing it across "
           "the object (a corner: a triangle's side against its opposite corner); a departure from the thesis");
+  declare("finger_pads", v.params.check_finger_pads, false,
+          "Keep only grasps whose finger pads meet the silhouette at their contacts alone: each pad's rectangle "
+          "(pad_width_m across the grasp line, from the contact out to pad_clearance_m + pad_thickness_m) swept as "
+          "the finger comes down and closes; when no grasp is clear, the best one anyway, said in the status; "
+          "a departure from the thesis (docs/grasp-search.md, \"Finger pads\")");
+  declare("pad_width_m", v.pad_width_m, 0.02,
+          "finger_pads: a pad's width across the grasp line, projected at depth_m like max_opening_m")
+      .range(1e-4, 1.0)
+      .units("m");
+  declare("pad_thickness_m", v.pad_thickness_m, 0.01, "finger_pads: a finger's thickness along the grasp line")
+      .range(0.0, 1.0)
+      .units("m");
+  declare("pad_clearance_m", v.pad_clearance_m, 0.007,
+          "finger_pads: how far outside its contact a pad comes down (the final close's opening margin and lateral "
+          "error, each side)")
+      .range(0.0, 1.0)
+      .units("m");
   declare("quality_model", v.quality_model, std::string(),
           "Data file of a grasp quality learned from physical trials (docs/grasp-search.md, \"Learned quality\"), "
           "relative to the current directory: it ranks the candidates instead of the weighted quality; empty: the "

@@ -7,6 +7,7 @@ agarre_add_algorithm_library(agarre_grasp_search ALIAS grasp_search
   src/grasp_regions.cpp
   src/compatible_regions.cpp
   src/facing_point.cpp
+  src/finger_pads.cpp
   src/grasp_evaluation.cpp
   src/object_frame.cpp
   src/grasp_description.cpp
@@ -15,4 +16,4 @@ agarre_add_algorithm_library(agarre_grasp_search ALIAS grasp_search
   src/search_summary.cpp
   src/learned_quality.cpp
   PUBLIC agarre::vision_perception opencv_core
-  PRIVATE tinyxml2::tinyxml2)
+  PRIVATE tinyxml2::tinyxml2 opencv_imgproc)

@@ -8,8 +8,9 @@
 // the last grasp is translated and evaluated, then the tracking window, then a new search, and
 // as a last resort the last grasp is kept as unstable. The grasp carries its evaluation on this
 // object. No object, no outputs. `lost` is raised once when a tracked grasp becomes unstable or
-// none. With max_opening_m, the gripper's opening is projected at the object's depth: the
-// depth_m input (the stereo points', fed back) once it has a value, else the depth_m parameter.
+// none. With max_opening_m (and finger_pads), the gripper's opening (and pads) is projected at the
+// object's depth: the depth_m input (the stereo points', fed back) once it has a value, else the
+// depth_m parameter.
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -124,10 +125,10 @@ class GraspTrackerComponent final : public Component {
   }
 
  private:
-  // The opening limit at the object's current depth; a depth that is not positive and finite (a
+  // The opening limit and the pads at the object's current depth; a depth that is not positive and finite (a
   // bad reconstruction) is ignored: the last limit is kept.
   void follow_depth() {
-    if (search_.max_opening_m <= 0.0) return;
+    if (!search_.follows_depth()) return;
     const double* depth = depth_.get();
     if (depth == nullptr || !std::isfinite(*depth) || *depth <= 0.0 || *depth == applied_depth_m_) return;
     tracker_->set_gripper(search_.gripper_at_depth(*depth));

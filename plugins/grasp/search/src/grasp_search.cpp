@@ -14,6 +14,7 @@ namespace {
 void fail(SearchResult& result, SearchStatus status, std::string reason) {
   result.status = status;
   result.reason = std::move(reason);
+  result.note.clear();
   result.best.reset();
 }
 
@@ -37,6 +38,8 @@ void validate(const SearchParams& params) {
     throw std::invalid_argument("max_region_turn_deg must be in (0, 360] degrees");
   if (params.min_region_points < 1) throw std::invalid_argument("min_region_points must be >= 1 contour point");
   if (params.refine_radius_points < 0) throw std::invalid_argument("refine_radius_points must be >= 0 contour points");
+  if (params.check_finger_pads && !(params.evaluation.gripper.pad_width_px > 0.0 && params.evaluation.gripper.pad_reach_px > 0.0))
+    throw std::invalid_argument("check_finger_pads needs gripper.pad_width_px and gripper.pad_reach_px above 0");
 }
 
 GraspSearcher::GraspSearcher(SearchParams params) : params_(params) {
@@ -45,8 +48,10 @@ GraspSearcher::GraspSearcher(SearchParams params) : params_(params) {
 }
 
 void GraspSearcher::set_gripper(const GripperModel& gripper) {
-  validate(gripper);
-  params_.evaluation.gripper = gripper;
+  SearchParams changed = params_;
+  changed.evaluation.gripper = gripper;
+  validate(changed);
+  params_ = std::move(changed);
 }
 
 namespace {
@@ -66,12 +71,20 @@ int nearest_to_line(const std::vector<cv::Point2d>& points, const GraspRegion& r
   return best;
 }
 
-// Contact points tried on one side: `count` consecutive points of contour `contour` from P = `first`.
+// Contact points tried on one side: `count` points of contour `contour` from P = `first`,
+// `stride` apart.
 struct ContactRange {
   int contour = 0;
   int first = 0;
   int count = 0;
+  int stride = 1;
 };
+
+// About `samples` points spread over the whole region.
+ContactRange whole_region(const GraspRegion& region, int samples) {
+  const int stride = std::max(1, (region.count + samples - 1) / std::max(1, samples));
+  return {region.contour, region.first, (region.count + stride - 1) / stride, stride};
+}
 
 // The points of a region tried in the refinement: those within refine_radius_points of its point
 // nearest to the line {p : p . across = s}; all of them with exhaustive_refinement.
@@ -86,30 +99,44 @@ ContactRange refinement_range(const SearchParams& params, const std::vector<cv::
 }
 
 // Steps 3 and 4 on two ranges: every pair evaluated, the best kept (better()) in `best`'s
-// contacts, points and evaluation. False when no pair could be evaluated.
+// contacts, points and evaluation. With `pads`, the best pair whose pads are clear, unless only a
+// blocked one is feasible: then that one, marked pads_blocked; the pairs' pads are looked at best
+// first, up to the first clear one. False when no pair could be evaluated.
 bool best_contacts(const vision::ObjectDescription& object, const std::vector<std::vector<PointGeometry>>& geometry,
-                   const EvaluationParams& params, ContactRange a, ContactRange b, GraspCandidate& best) {
+                   const EvaluationParams& params, const PadChecker* pads, ContactRange a, ContactRange b,
+                   GraspCandidate& best) {
   const auto& points_a = object.contours[a.contour].points;
   const auto& points_b = object.contours[b.contour].points;
   const int na = static_cast<int>(points_a.size());
   const int nb = static_cast<int>(points_b.size());
+  std::vector<GraspCandidate> evaluated;  // with pads only
   bool found = false;
   for (int ja = 0; ja < a.count; ++ja) {
-    const int pa = (a.first + ja) % na;
+    const int pa = (a.first + ja * a.stride) % na;
     for (int jb = 0; jb < b.count; ++jb) {
-      const int pb = (b.first + jb) % nb;
+      const int pb = (b.first + jb * b.stride) % nb;
       const auto evaluation = evaluate_contacts(points_a[pa], geometry[a.contour][pa], points_b[pb],
                                                 geometry[b.contour][pb], object.moments.centroid, params);
-      if (!evaluation || (found && !better(*evaluation, best.evaluation))) continue;
+      if (!evaluation) continue;
+      const GraspCandidate pair{{a.contour, pa}, {b.contour, pb}, points_a[pa], points_b[pb], *evaluation};
+      if (pads) evaluated.push_back(pair);
+      if (found && !better(*evaluation, best.evaluation)) continue;
+      best = pair;
       found = true;
-      best.evaluation = *evaluation;
-      best.first = {a.contour, pa};
-      best.second = {b.contour, pb};
-      best.point1 = points_a[pa];
-      best.point2 = points_b[pb];
     }
   }
-  return found;
+  if (!pads || !found) return found;
+  std::stable_sort(evaluated.begin(), evaluated.end(),
+                   [](const GraspCandidate& x, const GraspCandidate& y) { return better(x.evaluation, y.evaluation); });
+  for (const GraspCandidate& pair : evaluated) {
+    if (!pair.evaluation.feasible && best.evaluation.feasible) break;  // a blocked feasible one beats it
+    if (pads->pads_clear(pair.point1, pair.point2, params.gripper)) {
+      best = pair;
+      return true;
+    }
+  }
+  best.pads_blocked = true;
+  return true;
 }
 
 }  // namespace
@@ -130,9 +157,19 @@ GraspCandidate GraspSearcher::refine(const vision::ObjectDescription& object, co
   const double low = std::max(extent_a.low, extent_b.low), high = std::min(extent_a.high, extent_b.high);
   const double target = low <= high ? std::clamp(object.moments.centroid.dot(across), low, high) : 0.5 * (low + high);
   GraspCandidate best;
-  const bool found = best_contacts(object, geometry_, params_.evaluation,
+  const bool found = best_contacts(object, geometry_, params_.evaluation, pad_checker(),
                                    refinement_range(params_, points_a, a, across, target),
                                    refinement_range(params_, points_b, b, across, target), best);
+  // A pad that lands on a neighbouring limb there may be clear elsewhere along the regions (a
+  // leg's side below the next leg's end): the whole regions, as many points as the neighbourhood.
+  if (found && best.pads_blocked && !params_.exhaustive_refinement) {
+    const int samples = 2 * params_.refine_radius_points + 1;
+    GraspCandidate elsewhere;
+    if (best_contacts(object, geometry_, params_.evaluation, pad_checker(), whole_region(a, samples),
+                      whole_region(b, samples), elsewhere) &&
+        !elsewhere.pads_blocked && (elsewhere.evaluation.feasible || !best.evaluation.feasible))
+      best = elsewhere;
+  }
   best.region1 = found ? region_a : -1;
   best.region2 = region_b;
   return best;
@@ -152,7 +189,7 @@ void GraspSearcher::add_facing_point_candidates(const vision::ObjectDescription&
     if (!corner) continue;
     const cv::Point2d across(-region.inward_normal.y, region.inward_normal.x);
     GraspCandidate candidate;
-    if (!best_contacts(object, geometry_, params_.evaluation,
+    if (!best_contacts(object, geometry_, params_.evaluation, pad_checker(),
                        refinement_range(params_, points, region, across, points[*corner].dot(across)),
                        {0, (*corner - corner_count / 2 + n) % n, corner_count}, candidate))
       continue;
@@ -168,6 +205,7 @@ SearchStatus GraspSearcher::search(const vision::ObjectDescription& object, Sear
   result.candidates.clear();
   result.best.reset();
   result.reason.clear();
+  result.note.clear();
   if (object.contours.empty() || !(object.moments.area_px2 > 0.0)) {
     fail(result, SearchStatus::degenerate_input, "the object has no contour or no area");
     return result.status;
@@ -182,6 +220,7 @@ SearchStatus GraspSearcher::search(const vision::ObjectDescription& object, Sear
     any_usable = any_usable || !geometry_[c].empty();
     extract_regions(c, geometry_[c], region_params, result.regions);
   }
+  if (params_.check_finger_pads) pads_.set_object(object);
   if (!any_usable) {
     fail(result, SearchStatus::degenerate_input,
          "every contour has fewer than " + std::to_string(min_points_for_k(k_)) +
@@ -201,9 +240,10 @@ SearchStatus GraspSearcher::search(const vision::ObjectDescription& object, Sear
         refine(object, result.regions[pair.first], result.regions[pair.second], pair.first, pair.second);
     if (candidate.region1 >= 0) result.candidates.push_back(candidate);
   }
-  // A flat side against the point facing it, when the pairs of regions gave no feasible grasp.
-  const auto feasible = [](const GraspCandidate& c) { return c.evaluation.feasible; };
-  if (params_.facing_point_contacts && std::none_of(result.candidates.begin(), result.candidates.end(), feasible))
+  // A flat side against the point facing it, when the pairs of regions gave no feasible grasp (with
+  // the pads checked: none that is also clear, as a pentagon's sides against the walls of its slits).
+  const auto usable = [](const GraspCandidate& c) { return c.evaluation.feasible && !c.pads_blocked; };
+  if (params_.facing_point_contacts && std::none_of(result.candidates.begin(), result.candidates.end(), usable))
     add_facing_point_candidates(object, result);
   if (result.candidates.empty()) {
     fail(result, SearchStatus::no_compatible_pair,
@@ -228,6 +268,9 @@ void finish_search(const vision::ObjectDescription& object, const GripperModel& 
     std::stable_sort(result.candidates.begin(), result.candidates.end(),
                      [](const GraspCandidate& a, const GraspCandidate& b) { return better(a.evaluation, b.evaluation); });
   }
+  // The pads before the ranking: a grasp whose pad lands on the object fails whatever its quality.
+  std::stable_partition(result.candidates.begin(), result.candidates.end(),
+                        [](const GraspCandidate& c) { return c.evaluation.feasible && !c.pads_blocked; });
   const GraspCandidate& top = result.candidates.front();
   if (!top.evaluation.feasible) {
     fail(result, SearchStatus::none_feasible,
@@ -242,6 +285,10 @@ void finish_search(const vision::ObjectDescription& object, const GripperModel& 
   }
   result.status = SearchStatus::ok;
   result.reason.clear();
+  result.note.clear();
+  if (top.pads_blocked)
+    result.note = "no feasible grasp has both finger pads clear of the object: the best one is kept, a pad may meet the "
+                  "object beside its contact";
 }
 
 }  // namespace agarre::grasp

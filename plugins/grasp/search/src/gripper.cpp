@@ -33,6 +33,10 @@ void validate(const GripperModel& gripper) {
     throw std::invalid_argument("gripper.min_opening_px must be >= 0 and finite");
   if (!std::isfinite(gripper.max_opening_px) || gripper.max_opening_px <= gripper.min_opening_px)
     throw std::invalid_argument("gripper.max_opening_px must be finite and greater than gripper.min_opening_px");
+  if (!std::isfinite(gripper.pad_width_px) || gripper.pad_width_px < 0.0)
+    throw std::invalid_argument("gripper.pad_width_px must be >= 0 and finite");
+  if (!std::isfinite(gripper.pad_reach_px) || gripper.pad_reach_px < 0.0)
+    throw std::invalid_argument("gripper.pad_reach_px must be >= 0 and finite");
 }
 
 }  // namespace agarre::grasp

@@ -40,6 +40,7 @@ void GraspTracker::reset() {
   window_.clear();
   filter_.reset();
   output_ = {};
+  tracking_clear_ = false;
 }
 
 void GraspTracker::set_gripper(const grasp::GripperModel& gripper) {
@@ -49,6 +50,10 @@ void GraspTracker::set_gripper(const grasp::GripperModel& gripper) {
 
 bool GraspTracker::stable(const std::optional<grasp::GraspEvaluation>& evaluation) const {
   return evaluation && evaluation->feasible && evaluation->failing <= params_.evaluation_tolerance;
+}
+
+bool GraspTracker::pads_still_clear(const grasp::GraspDescription& grasp) const {
+  return !tracking_clear_ || pads_.pads_clear(grasp.point1(), grasp.point2(), searcher_.params().evaluation.gripper);
 }
 
 std::optional<grasp::GraspEvaluation> GraspTracker::evaluate(const grasp::GraspDescription& grasp) const {
@@ -87,8 +92,10 @@ bool GraspTracker::try_search(const vision::ObjectDescription& object) {
   }
   window_.clear();  // the new grasp is not the continuation of the earlier ones' history
   filter_.reset();
+  tracking_clear_ = params_.search.check_finger_pads && !search_result_.candidates.front().pads_blocked;
   accept(*search_result_.best, evaluation, TrackingStatus::new_grasp);
   output_.reason = "a new grasp was searched for";
+  if (!search_result_.note.empty()) output_.reason += "; " + search_result_.note;
   return true;
 }
 
@@ -99,6 +106,7 @@ const TrackingOutput& GraspTracker::step(const vision::ObjectDescription& object
     finish();
     return output_;
   }
+  if (tracking_clear_) pads_.set_object(object);
   std::optional<grasp::GraspDescription> last_translated;
   std::optional<grasp::GraspEvaluation> last_evaluation;
   // From the end of the window back: the last applied grasp first.
@@ -111,7 +119,7 @@ const TrackingOutput& GraspTracker::step(const vision::ObjectDescription& object
       last_translated = translated.grasp;
       last_evaluation = evaluation;
     }
-    if (stable(evaluation)) {
+    if (stable(evaluation) && pads_still_clear(*translated.grasp)) {
       const bool last = i == static_cast<int>(window_.size()) - 1;
       output_.reason = last ? "the last grasp, translated, passes the evaluation"
                             : "the last grasp failed; grasp " + std::to_string(window_.size() - 1 - i) +

@@ -10,6 +10,7 @@
 
 #include "agarre/grasp/compatible_regions.hpp"
 #include "agarre/grasp/curvature.hpp"
+#include "agarre/grasp/finger_pads.hpp"
 #include "agarre/grasp/grasp_description.hpp"
 #include "agarre/grasp/grasp_evaluation.hpp"
 #include "agarre/grasp/grasp_regions.hpp"
@@ -34,6 +35,11 @@ struct SearchParams {
   // gives a feasible grasp, each region is also paired with the external contour's point facing
   // it (facing_point.hpp), refined over refine_radius_points on both sides.
   bool facing_point_contacts = false;
+  // A departure from the thesis (docs/grasp-search.md "Finger pads"): each pair's contacts are
+  // refined to the best whose pads (evaluation.gripper.pad_width_px, pad_reach_px) meet the
+  // silhouette only at the contacts, and the clear candidates rank before the others; when none
+  // is clear, the best one is kept and SearchResult::note says so.
+  bool check_finger_pads = false;
   // Step 5 with a quality learned from trials (learned_quality.hpp, thesis §7.3): the candidates
   // are ranked by learned_better() instead of better(); null: the hand-set weighted quality.
   std::shared_ptr<const LearnedQuality> learned_quality;
@@ -49,6 +55,7 @@ struct GraspCandidate {
   GraspEvaluation evaluation;
   int region1 = -1;  // indices into SearchResult::regions (-1: not from regions, brute force)
   int region2 = -1;  // -1 also: a region's facing point (SearchParams::facing_point_contacts)
+  bool pads_blocked = false;  // a pad would meet the object elsewhere (only with check_finger_pads)
 };
 
 enum class SearchStatus {
@@ -64,6 +71,7 @@ std::string_view to_string(SearchStatus status);
 struct SearchResult {
   SearchStatus status = SearchStatus::degenerate_input;
   std::string reason;  // a sentence; empty when ok
+  std::string note;    // when ok: what the caller should know of the grasp kept (no pad clear); else empty
   std::vector<GraspRegion> regions;
   std::vector<RegionPair> pairs;
   std::vector<GraspCandidate> candidates;  // one per compatible pair, best first (better())
@@ -86,15 +94,17 @@ class GraspSearcher final {
   GraspCandidate refine(const vision::ObjectDescription& object, const GraspRegion& a, const GraspRegion& b,
                         int region_a, int region_b) const;
   void add_facing_point_candidates(const vision::ObjectDescription& object, SearchResult& result) const;
+  const PadChecker* pad_checker() const { return params_.check_finger_pads ? &pads_ : nullptr; }
 
   SearchParams params_;
   int k_ = 1;
   std::vector<std::vector<PointGeometry>> geometry_;  // per contour
+  PadChecker pads_;  // the object's silhouette, with check_finger_pads
 };
 
 // Shared by the search and the brute force: status and best description from sorted
-// candidates (sorts them by better(), or by learned_better() with `learned`). The object is
-// copied into the description.
+// candidates (sorts them by better(), or by learned_better() with `learned`, those whose pads are
+// not blocked first). The object is copied into the description.
 void finish_search(const vision::ObjectDescription& object, const GripperModel& gripper, SearchResult& result,
                    const LearnedQuality* learned = nullptr);
 

@@ -11,6 +11,11 @@ struct GripperModel {
   // condition, not an evaluation factor).
   double min_opening_px = 0.0;
   double max_opening_px = 1000.0;
+  // The finger pads' footprint (finger_pads.hpp), used when SearchParams::check_finger_pads:
+  // the pad's width across the grasp line, and how far outside its contact it sweeps along the
+  // line (the pre-grasp clearance plus the pad's thickness), px.
+  double pad_width_px = 0.0;
+  double pad_reach_px = 0.0;
   bool operator==(const GripperModel&) const = default;
 };
 

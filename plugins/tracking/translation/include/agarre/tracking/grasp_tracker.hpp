@@ -73,6 +73,7 @@ class GraspTracker final {
 
  private:
   bool stable(const std::optional<grasp::GraspEvaluation>& evaluation) const;
+  bool pads_still_clear(const grasp::GraspDescription& grasp) const;
   std::optional<grasp::GraspEvaluation> evaluate(const grasp::GraspDescription& grasp) const;
   bool try_search(const vision::ObjectDescription& object);
   void accept(grasp::GraspDescription grasp, grasp::GraspEvaluation evaluation, TrackingStatus status);
@@ -83,6 +84,11 @@ class GraspTracker final {
   grasp::GraspSearcher searcher_;
   grasp::SearchResult search_result_;
   std::deque<grasp::GraspDescription> window_;  // oldest first; back() is the last applied grasp
+  // With search.check_finger_pads: the grasps tracked were found with both pads clear, so a
+  // translation whose pads meet this object (the contact slid into a slit as the camera came
+  // closer) fails like an evaluation; a search's fallback, blocked already, is not checked.
+  bool tracking_clear_ = false;
+  grasp::PadChecker pads_;  // this step's object
   GraspPointFilter filter_;
   TrackingOutput output_;
 };
