@@ -1,5 +1,6 @@
 // The grasp search and tracking filter (thesis §5.4, algorithm 5.2), branch by branch, and a
 // long noisy sequence along which the grasp survives.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <set>
@@ -174,6 +175,45 @@ TEST_CASE("a long noisy sequence: the grasp survives with each translation", "[t
     // consecutive spline registrations, less.
     CHECK(worst < (method == homography ? 16.0 : method == bspline ? 10.0 : 4.0));
   }
+}
+
+// A bar 200 x 60 px, grasped across through its centroid; `hooked`: a hook over the middle of its
+// top edge, 10 px above it, where the top finger's pad would come down.
+vision::ObjectDescription bar(bool hooked) {
+  cv::Mat image = cv::Mat::zeros(480, 640, CV_8UC1);
+  cv::rectangle(image, cv::Rect(220, 210, 200, 60), 255, cv::FILLED);
+  if (hooked) {
+    cv::rectangle(image, cv::Rect(300, 190, 45, 10), 255, cv::FILLED);
+    cv::rectangle(image, cv::Rect(340, 190, 5, 20), 255, cv::FILLED);
+  }
+  return describe(image);
+}
+
+TEST_CASE("with the pads checked, a translated grasp whose pad meets the object is searched again", "[tracker][pads]") {
+  TrackerParams params = tracker_params();
+  params.search.check_finger_pads = true;
+  params.search.evaluation.gripper.pad_width_px = 20.0;
+  params.search.evaluation.gripper.pad_reach_px = 25.0;
+  const vision::ObjectDescription hooked = bar(true);
+  grasp::PadChecker pads;
+  pads.set_object(hooked);
+
+  GraspTracker tracker(params, std::make_unique<MomentsTranslator>());
+  const TrackingOutput& first = tracker.step(bar(false));
+  REQUIRE(first.status == TrackingStatus::new_grasp);
+  REQUIRE(first.grasp);
+  CHECK(std::abs(first.grasp->point1().x - first.grasp->point2().x) < 3.0);  // across the bar
+  CHECK_FALSE(pads.pads_clear(first.grasp->point1(), first.grasp->point2(), params.search.evaluation.gripper));
+  const TrackingOutput& second = tracker.step(hooked);
+  CHECK(second.status == TrackingStatus::new_grasp);
+  REQUIRE(second.grasp);
+  CHECK(pads.pads_clear(second.grasp->point1(), second.grasp->point2(), params.search.evaluation.gripper));
+
+  // Without the check the translated grasp is tracked, its pad on the hook.
+  params.search.check_finger_pads = false;
+  GraspTracker thesis(params, std::make_unique<MomentsTranslator>());
+  thesis.step(bar(false));
+  CHECK(thesis.step(hooked).status == TrackingStatus::tracked);
 }
 
 }  // namespace agarre::tracking::test
