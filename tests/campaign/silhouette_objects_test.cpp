@@ -44,7 +44,7 @@ TEST_CASE("silhouette images become objects by one rule", "[campaign][silhouette
   REQUIRE(made.rejected.size() == 1);
   CHECK_THAT(made.rejected[0], Catch::StartsWith("empty.png: "));
   REQUIRE(made.scaled_down.size() == 1);
-  CHECK_THAT(made.scaled_down[0], Catch::StartsWith("big disk.png: longest side 9 cm"));
+  CHECK_THAT(made.scaled_down[0], Catch::StartsWith("big disk.png: longest side 8 cm"));
   CHECK_FALSE(fs::exists(objects / "empty.xml"));
 
   const sim::ObjectLoad bar_object = sim::load_object_file(objects / "bar.xml");
@@ -53,8 +53,8 @@ TEST_CASE("silhouette images become objects by one rule", "[campaign][silhouette
   CHECK(bar_object.model->thickness_m == Approx(campaign::SilhouetteRule{}.thickness_m));
   const sim::ObjectLoad disk_object = sim::load_object_file(objects / "big_disk.xml");
   REQUIRE(disk_object.model);
-  CHECK(disk_object.model->min_width_m <= 0.09 + 1e-9);
-  CHECK(disk_object.model->min_width_m > 0.085);
+  CHECK(disk_object.model->min_width_m <= campaign::SilhouetteRule{}.max_min_width_m + 1e-9);
+  CHECK(disk_object.model->min_width_m > campaign::SilhouetteRule{}.max_min_width_m - 0.005);
   fs::remove_all(images);
   fs::remove_all(objects);
 }

@@ -16,10 +16,13 @@ struct SilhouetteRule {
   double density_kg_m3 = 700.0;   // wood
   double friction = 0.7;          // wood on the fingers' rubber; the campaign's perturbation redraws it
   double simplify_px = 1.0;       // outline simplification of the traced image, px
-  // The fingers must close across the object somewhere: its narrowest width at most this (the
-  // 10 cm gripper less a centimetre of approach margin, as the library's objects). A silhouette
-  // wider than this at longest_side_m is scaled down until it is not.
-  double max_min_width_m = 0.09;
+  // The fingers must close across the object somewhere, and the target generator refuses a grasp
+  // wider than the landmark segment, the gripper's opening at the target (87 mm floating, 89.4 mm
+  // with the arm): the narrowest width at most this, the landmark less what the search's width at
+  // its depth estimate and the stereo width of the same grasp differ by (up to 3 %) and the
+  // search's grasp being a little off the narrowest direction. A silhouette wider than this at
+  // longest_side_m is scaled down until it is not.
+  double max_min_width_m = 0.08;
 };
 
 struct SilhouetteObjects {
