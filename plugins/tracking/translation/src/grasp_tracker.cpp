@@ -85,17 +85,33 @@ bool GraspTracker::try_search(const vision::ObjectDescription& object) {
     return false;
   }
   const grasp::GraspEvaluation& evaluation = search_result_.candidates.front().evaluation;
-  if (!stable(evaluation)) {
+  std::optional<grasp::GraspDescription> chosen = search_result_.best;
+  const grasp::GraspCandidate* candidate = &search_result_.candidates.front();
+  // With the pads checked, the clear candidates rank first whatever the tests they fail: the first
+  // that is stable is the one to track (clear if any clear one is, else the thesis's order).
+  if (!stable(evaluation) && params_.search.check_finger_pads) {
+    candidate = nullptr;
+    for (const grasp::GraspCandidate& c : search_result_.candidates)
+      if (stable(c.evaluation)) {
+        candidate = &c;
+        break;
+      }
+    if (candidate)
+      chosen = grasp::GraspDescription::from_location(object, params_.search.evaluation.gripper, candidate->first,
+                                                      candidate->second);
+  }
+  if (!candidate || !chosen || !stable(candidate->evaluation)) {
     output_.reason = "the grasp search's best grasp fails " + std::to_string(evaluation.failing) +
                      " tests, more than evaluation_tolerance " + std::to_string(params_.evaluation_tolerance);
     return false;
   }
   window_.clear();  // the new grasp is not the continuation of the earlier ones' history
   filter_.reset();
-  tracking_clear_ = params_.search.check_finger_pads && !search_result_.candidates.front().pads_blocked;
-  accept(*search_result_.best, evaluation, TrackingStatus::new_grasp);
+  tracking_clear_ = params_.search.check_finger_pads && !candidate->pads_blocked;
+  accept(std::move(*chosen), candidate->evaluation, TrackingStatus::new_grasp);
   output_.reason = "a new grasp was searched for";
-  if (!search_result_.note.empty()) output_.reason += "; " + search_result_.note;
+  if (params_.search.check_finger_pads && candidate->pads_blocked)
+    output_.reason += "; no stable grasp has both finger pads clear of the object: a pad may meet the object";
   return true;
 }
 
