@@ -40,6 +40,7 @@ void GraspTracker::reset() {
   window_.clear();
   filter_.reset();
   output_ = {};
+  tracking_clear_ = false;
 }
 
 void GraspTracker::set_gripper(const grasp::GripperModel& gripper) {
@@ -49,6 +50,10 @@ void GraspTracker::set_gripper(const grasp::GripperModel& gripper) {
 
 bool GraspTracker::stable(const std::optional<grasp::GraspEvaluation>& evaluation) const {
   return evaluation && evaluation->feasible && evaluation->failing <= params_.evaluation_tolerance;
+}
+
+bool GraspTracker::pads_still_clear(const grasp::GraspDescription& grasp) const {
+  return !tracking_clear_ || pads_.pads_clear(grasp.point1(), grasp.point2(), searcher_.params().evaluation.gripper);
 }
 
 std::optional<grasp::GraspEvaluation> GraspTracker::evaluate(const grasp::GraspDescription& grasp) const {
@@ -80,15 +85,33 @@ bool GraspTracker::try_search(const vision::ObjectDescription& object) {
     return false;
   }
   const grasp::GraspEvaluation& evaluation = search_result_.candidates.front().evaluation;
-  if (!stable(evaluation)) {
+  std::optional<grasp::GraspDescription> chosen = search_result_.best;
+  const grasp::GraspCandidate* candidate = &search_result_.candidates.front();
+  // With the pads checked, the clear candidates rank first whatever the tests they fail: the first
+  // that is stable is the one to track (clear if any clear one is, else the thesis's order).
+  if (!stable(evaluation) && params_.search.check_finger_pads) {
+    candidate = nullptr;
+    for (const grasp::GraspCandidate& c : search_result_.candidates)
+      if (stable(c.evaluation)) {
+        candidate = &c;
+        break;
+      }
+    if (candidate)
+      chosen = grasp::GraspDescription::from_location(object, params_.search.evaluation.gripper, candidate->first,
+                                                      candidate->second);
+  }
+  if (!candidate || !chosen || !stable(candidate->evaluation)) {
     output_.reason = "the grasp search's best grasp fails " + std::to_string(evaluation.failing) +
                      " tests, more than evaluation_tolerance " + std::to_string(params_.evaluation_tolerance);
     return false;
   }
   window_.clear();  // the new grasp is not the continuation of the earlier ones' history
   filter_.reset();
-  accept(*search_result_.best, evaluation, TrackingStatus::new_grasp);
+  tracking_clear_ = params_.search.check_finger_pads && !candidate->pads_blocked;
+  accept(std::move(*chosen), candidate->evaluation, TrackingStatus::new_grasp);
   output_.reason = "a new grasp was searched for";
+  if (params_.search.check_finger_pads && candidate->pads_blocked)
+    output_.reason += "; no stable grasp has both finger pads clear of the object: a pad may meet the object";
   return true;
 }
 
@@ -99,6 +122,7 @@ const TrackingOutput& GraspTracker::step(const vision::ObjectDescription& object
     finish();
     return output_;
   }
+  if (tracking_clear_) pads_.set_object(object);
   std::optional<grasp::GraspDescription> last_translated;
   std::optional<grasp::GraspEvaluation> last_evaluation;
   // From the end of the window back: the last applied grasp first.
@@ -111,7 +135,7 @@ const TrackingOutput& GraspTracker::step(const vision::ObjectDescription& object
       last_translated = translated.grasp;
       last_evaluation = evaluation;
     }
-    if (stable(evaluation)) {
+    if (stable(evaluation) && pads_still_clear(*translated.grasp)) {
       const bool last = i == static_cast<int>(window_.size()) - 1;
       output_.reason = last ? "the last grasp, translated, passes the evaluation"
                             : "the last grasp failed; grasp " + std::to_string(window_.size() - 1 - i) +
