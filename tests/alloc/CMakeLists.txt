@@ -1,5 +1,8 @@
 # Zero-allocation proofs: an executable of its own, because it replaces the global operator
 # new to count every heap allocation in the process.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=thread")
+  return()  # ThreadSanitizer owns the allocator; the proofs run in the release and asan builds
+endif()
 add_executable(agarre_alloc_tests
   allocation_counter.cpp
   zero_allocation_test.cpp
