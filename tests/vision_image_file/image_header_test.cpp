@@ -73,6 +73,17 @@ TEST_CASE("a decompression bomb is refused from its header, before decoding", "[
   CHECK_THAT(image_size_refusal(jpg, "f.jpg", kMaxImagePixels), Catch::Contains("its JPEG header declares 60138 x 60138 pixels"));
 }
 
+TEST_CASE("a PNG chunk that claims more bytes than the file holds is refused before decoding", "[image_file]") {
+  auto png = encoded(".png", {20, 10});
+  // The first chunk after IHDR gets a length of about 1 GB (libpng would allocate it).
+  const std::size_t second = 8 + 12 + 13;
+  png[second] = 0x3f;
+  const auto refusal = image_size_refusal(png, "f.png", kMaxImagePixels);
+  CHECK_THAT(refusal, Catch::StartsWith("'f.png': its PNG chunk '"));
+  CHECK_THAT(refusal, Catch::Contains("(cut or corrupt) (refused before decoding)"));
+  CHECK(image_size_refusal(encoded(".png", {20, 10}), "f.png", kMaxImagePixels).empty());
+}
+
 TEST_CASE("a file that is not an image or not a file says so", "[image_file]") {
   CHECK(read_image("/no/such/file.png", cv::IMREAD_GRAYSCALE).error == "'/no/such/file.png' is not a file");
   const std::string text = temp_file("text.png", {'h', 'i'});

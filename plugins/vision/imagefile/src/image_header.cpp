@@ -97,6 +97,22 @@ std::optional<DeclaredSize> tiff(const Bytes& b, bool little) {
 
 }  // namespace
 
+std::optional<std::string> png_chunk_problem(const unsigned char* data, std::size_t size) {
+  const Bytes b{data, size};
+  if (!b.has(0, 8) || std::memcmp(data, "\x89PNG\r\n\x1a\n", 8) != 0) return std::nullopt;
+  std::size_t at = 8;
+  while (b.has(at, 8)) {
+    const std::uint64_t length = b.be32(at);
+    const std::string type(reinterpret_cast<const char*>(data + at + 4), 4);
+    if (!b.has(at + 8, length + 4))  // the data and its CRC
+      return "its PNG chunk '" + type + "' claims " + std::to_string(length) + " bytes and the file has " +
+             std::to_string(size - at - 8) + " left (cut or corrupt)";
+    if (type == "IEND") return std::nullopt;
+    at += 12 + length;
+  }
+  return std::nullopt;  // cut between chunks: the decoder tells
+}
+
 std::optional<DeclaredSize> declared_image_size(const unsigned char* data, std::size_t size) {
   const Bytes b{data, size};
   if (b.has(0, 8) && std::memcmp(data, "\x89PNG\r\n\x1a\n", 8) == 0) return png(b);

@@ -13,6 +13,7 @@ std::string image_size_refusal(const std::vector<unsigned char>& bytes, const st
       return "'" + file + "': its " + size->format + " header declares " + std::to_string(size->width) + " x " +
              std::to_string(size->height) + " pixels, more than the limit of " + std::to_string(max_pixels) +
              " (refused before decoding)";
+    if (const auto problem = png_chunk_problem(bytes.data(), bytes.size())) return "'" + file + "': " + *problem + " (refused before decoding)";
     return {};
   }
   if (bytes.size() > max_pixels)

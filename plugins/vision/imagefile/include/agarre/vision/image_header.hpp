@@ -19,4 +19,9 @@ struct DeclaredSize {
 // Reads within [data, data + size) only.
 std::optional<DeclaredSize> declared_image_size(const unsigned char* data, std::size_t size);
 
+// For a PNG: a chunk whose length runs past the end of the bytes, or nothing. libpng allocates
+// and clears a chunk's declared length before reading it (a 1 KB file whose tEXt chunk claims
+// 1 GB took 21 s and 1 GB; found by tests/fuzz/image_file_fuzz.cpp).
+std::optional<std::string> png_chunk_problem(const unsigned char* data, std::size_t size);
+
 }  // namespace agarre::vision
