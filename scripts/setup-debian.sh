@@ -10,6 +10,8 @@ packages=(
   # framework and plugins
   libboost-dev libtinyxml2-dev libspdlog-dev libcli11-dev nlohmann-json3-dev libopencv-dev
   libeigen3-dev
+  # YAML calibration files are checked by libyaml before OpenCV's parser sees them (it can hang)
+  libyaml-dev
   # the simulation (sim/): Bullet physics, URDF and kinematics, offscreen OpenGL (EGL, OSMesa)
   libbullet-dev liburdfdom-dev liborocos-kdl-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libosmesa6

@@ -123,7 +123,7 @@ TEST_CASE("OpenCV reader: files that cannot be read", "[io][opencv][errors]") {
 
 TEST_CASE("OpenCV reader: malformed documents", "[io][opencv][errors]") {
   CHECK(errors_of("%YAML:1.0\ncamera_matrix: [1, 2\n") ==
-        Strings{"calib.yaml:2: syntax error: Missing , between the elements"});
+        Strings{"calib.yaml:2: syntax error: did not find expected ',' or ']' (while parsing a flow sequence)"});
   CHECK(errors_of("%YAML:1.0\n- 1\n- 2\n") ==
         Strings{"calib.yaml: the top level is a list, expected a map of named fields"});
   CHECK(errors_of("<?xml version=\"1.0\"?>\n<opencv_storage>\n<image_width>640</image_width>\n") ==

@@ -116,7 +116,7 @@ TEST_CASE("ROS reader: files that cannot be read", "[io][ros][errors]") {
         Strings{missing + ": cannot open file: it does not exist", empty + ": file is empty"});
   const std::string garbage = scratch_file("ros_garbage.yaml", "camera_matrix: {rows: 3, cols: 3, data: [1, 2\n");
   CHECK(read_ros_camera_info(garbage).errors() ==
-        Strings{garbage + ":1: syntax error: Missing , between the elements"});
+        Strings{garbage + ":1: syntax error: did not find expected ',' or ']' (while parsing a flow sequence)"});
 }
 
 TEST_CASE("ROS reader: missing and mistyped fields", "[io][ros][errors]") {

@@ -3,6 +3,8 @@
 # A plain library: no framework dependency.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
 
 agarre_add_algorithm_library(agarre_vision_camera ALIAS vision_camera
   SOURCES
@@ -22,8 +24,9 @@ agarre_add_algorithm_library(agarre_vision_camera ALIAS vision_camera
   src/calibration_io_ros.cpp
   src/calibration_io_xml.cpp
   src/xml_errors.cpp
+  src/yaml_syntax.cpp
   PUBLIC Eigen3::Eigen
-  PRIVATE opencv_core tinyxml2::tinyxml2)
+  PRIVATE opencv_core tinyxml2::tinyxml2 PkgConfig::LIBYAML)
 
 # The calibration of the simulated stereo head, for tasks and the simulator.
 set(AGARRE_SIM_STEREO_HEAD_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/data/sim_stereo_head.xml

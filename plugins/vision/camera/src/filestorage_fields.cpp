@@ -1,4 +1,4 @@
-#include <cctype>
+#include "yaml_syntax.hpp"
 #include "filestorage_fields.hpp"
 
 #include <tinyxml2.h>
@@ -107,19 +107,25 @@ std::unique_ptr<cv::FileStorage> open_file_storage(const std::string& text, Diag
     }
   }
   if (lead != '<' && lead != '{') {
-    // OpenCV 4.6's YAML parser never returns on a line of three dashes followed at once by
-    // another character ("----x", "----/") when two more lines follow (found by
-    // tests/fuzz/calibration_fuzz.cpp). No calibration file has such a line: refused here.
+    // OpenCV 4.6's YAML parser never returns on some malformed documents ("----/" then two
+    // lines; a matrix whose keys lose their indentation; found by tests/fuzz/calibration_fuzz.cpp):
+    // libyaml checks the syntax first.
+    // libyaml reads "----/" as the start of a plain text, which OpenCV's parser loops on: a line
+    // of three dashes and more is refused too (no calibration file has one).
     std::size_t line_start = 0;
     for (int line = 1; line_start < text.size(); ++line) {
       const std::size_t end = std::min(text.find('\n', line_start), text.size());
-      if (text.compare(line_start, 3, "---") == 0 && line_start + 3 < end && !std::isspace(static_cast<unsigned char>(text[line_start + 3]))) {
+      if (text.compare(line_start, 3, "---") == 0 && line_start + 3 < end && text[line_start + 3] != ' ' && text[line_start + 3] != '\r') {
         sink.error("syntax error: '" + text.substr(line_start, std::min<std::size_t>(end - line_start, 20)) +
                        "' is not a YAML document marker ('---' alone or followed by a space)",
                    line);
         return nullptr;
       }
       line_start = end + 1;
+    }
+    if (const auto problem = yaml_syntax_problem(source)) {
+      sink.error("syntax error: " + problem->what, std::max(1, problem->line - line_offset));
+      return nullptr;
     }
   }
   auto fs = std::make_unique<cv::FileStorage>();
