@@ -88,7 +88,23 @@ int main(int argc, char** argv) {
   std::string error;
   const auto chosen_points = choose(faults::mission_points(), points, [](const faults::InjectionPoint& p) { return p.name; }, error);
   const auto chosen_kinds = choose(faults::fault_kinds(), kinds, [](const std::string& k) { return k; }, error);
-  const auto chosen_moments = choose(faults::mission_moments(), moments, [](const faults::Moment& m) { return m.name; }, error);
+  // The moments come from a clean run of the same task (a fault that never acts), so that they
+  // follow the mission's own timeline.
+  const fs::path agarre = agarre_bin.empty() ? self_dir() / "agarre" : fs::absolute(agarre_bin);
+  const fs::path reference = fs::path(out) / "reference";
+  if (!collect) {
+    fs::create_directories(reference);
+    faults::FaultCase none{{"none", faults::mission_points().front().output, faults::Carries::other}, "drop", {"never", 1e9}};
+    campaign::write_text_file(reference / "task.xml", faults::fault_task(task, none).xml);
+    std::printf("a clean run for the mission's timeline...\n");
+    std::fflush(stdout);
+    campaign::run_jobs({{{agarre.string(), "run", (reference / "task.xml").string(), "-q", "--out", reference.string()},
+                         (reference / "log.txt").string(), timeout_s}},
+                       1, [](std::size_t, const campaign::JobOutcome&) {});
+  }
+  auto timeline = faults::moments_from_report(reference / "report.json");
+  for (const auto& m : timeline) std::printf("moment %s from %.2f s\n", m.name.c_str(), m.from_s);
+  const auto chosen_moments = choose(timeline, moments, [](const faults::Moment& m) { return m.name; }, error);
   if (!error.empty()) {
     std::cerr << "agarre-fault-campaign: " << error << " (points: ";
     for (const auto& p : faults::mission_points()) std::cerr << "'" << p.name << "' ";
@@ -96,7 +112,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   const auto cases = faults::fault_cases(chosen_points, chosen_kinds, chosen_moments);
-  const fs::path agarre = agarre_bin.empty() ? self_dir() / "agarre" : fs::absolute(agarre_bin);
   std::vector<campaign::Job> list;
   for (const auto& c : cases) {
     const fs::path dir = fs::path(out) / c.id();

@@ -93,3 +93,17 @@ TEST_CASE("the verdict reads motion, commands and the held object from the serie
   CHECK(w.summary == "the held object was dropped");
   CHECK(judge(dir + "/none.json", dir + "/held.csv", 15.0).outcome == "error: no report");
 }
+
+TEST_CASE("the moments follow a clean run's timeline", "[faults][plan]") {
+  const std::string dir = agarre::test::scratch_dir("fault_moments");
+  agarre::test::write_file(dir + "/report.json", R"json({"sequencer": {"history": [
+    {"state": "pre_position", "entered_time_s": 0}, {"state": "grasp_approach", "entered_time_s": 0.6},
+    {"state": "final_close", "entered_time_s": 8.6}, {"state": "lift_verify", "entered_time_s": 15.4}]}})json");
+  const auto m = moments_from_report(dir + "/report.json");
+  REQUIRE(m.size() == 2);
+  CHECK(m[0].name == "approach");
+  CHECK(m[0].from_s == Approx(2.6));
+  CHECK(m[1].name == "lift");
+  CHECK(m[1].from_s == Approx(16.9));
+  CHECK(moments_from_report(dir + "/none.json")[1].from_s == Approx(17.0));  // the defaults
+}

@@ -46,7 +46,7 @@ std::string task_xml(const std::string& dir) {
     <param name="file" value=")" + dir + R"(/velocity.agrec"/><param name="loop" value="true"/>
   </component>
   <component id="gripper_script" type="core.replay"><param name="file" value=")" + dir + R"(/gripper.agrec"/></component>
-  <component id="arm" type="sim.arm"/>
+  <component id="arm" type="sim.arm"><param name="command_timeout_s" value="0"/></component>  <!-- a one-value replay in a loop keeps its first stamp -->
   <component id="gripper" type="sim.gripper"/>
   <component id="contacts" type="sim.finger_contacts"/>
   <component id="truth" type="sim.ground_truth"/>

@@ -3,6 +3,9 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 namespace agarre::faults {
 namespace fs = std::filesystem;
@@ -33,7 +36,22 @@ std::vector<InjectionPoint> mission_points() {
 
 std::vector<std::string> fault_kinds() { return {"throw", "hang", "nan", "inf", "absurd", "drop", "stale", "delay"}; }
 
-std::vector<Moment> mission_moments() { return {{"approach", 3.0}, {"lift", 15.0}}; }
+std::vector<Moment> mission_moments() { return {{"approach", 3.0}, {"lift", 17.0}}; }
+
+std::vector<Moment> moments_from_report(const fs::path& report) {
+  std::vector<Moment> out = mission_moments();
+  std::ifstream in(report);
+  if (!in) return out;
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("sequencer")) return out;
+  for (const auto& visit : j["sequencer"].value("history", nlohmann::json::array())) {
+    const std::string state = visit.value("state", "");
+    const double entered = visit.value("entered_time_s", 0.0);
+    if (state == "grasp_approach") out[0].from_s = entered + 2.0;
+    if (state == "lift_verify") out[1].from_s = entered + 1.5;
+  }
+  return out;
+}
 
 bool applies(const std::string& kind, Carries carries) {
   if (kind == "nan" || kind == "inf") return carries == Carries::numbers;

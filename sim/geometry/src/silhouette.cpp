@@ -151,7 +151,7 @@ SilhouetteShape load_silhouette(const std::filesystem::path& image_file, const S
   const auto read = vision::read_image(image_file, cv::IMREAD_GRAYSCALE);
   if (!read.error.empty()) {
     SilhouetteShape result;
-    result.errors.push_back("silhouette image " + read.error);
+    result.errors.push_back(image_file.string() + ": cannot read the image: " + read.error);
     return result;
   }
   const cv::Mat& image = read.pixels;

@@ -41,8 +41,11 @@ struct FaultCase {
 // arm's command and pose, the gripper's command and width, the finger contacts.
 std::vector<InjectionPoint> mission_points();
 std::vector<std::string> fault_kinds();
-// The approach (from 3 s) and the lift with the object held (from 15 s), of the default scene.
+// The approach (from 3 s) and the lift with the object held (from 17 s), of the default scene.
 std::vector<Moment> mission_moments();
+// The same moments from a clean run's report (report.json): 2 s into grasp_approach, 1.5 s into
+// lift_verify (the object is then up); the defaults when the report lacks a state.
+std::vector<Moment> moments_from_report(const std::filesystem::path& report);
 
 // False for a kind a connection cannot carry (NaN on a text).
 bool applies(const std::string& kind, Carries carries);
