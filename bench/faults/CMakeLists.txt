@@ -4,7 +4,7 @@
 agarre_add_algorithm_library(agarre_fault_campaign_core ALIAS fault_campaign_core
   SOURCES src/fault_plan.cpp src/fault_verdict.cpp
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE tinyxml2::tinyxml2)
+  PRIVATE agarre::mission_report tinyxml2::tinyxml2)
 
 add_executable(agarre-fault-campaign main.cpp)
 target_link_libraries(agarre-fault-campaign PRIVATE agarre::fault_campaign_core agarre::campaign_core CLI11::CLI11)

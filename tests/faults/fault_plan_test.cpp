@@ -84,7 +84,8 @@ TEST_CASE("the verdict reads motion, commands and the held object from the serie
   for (int k = 0; k < 20; ++k) moving[k][1] = 0.15 + 0.002 * k;  // 2 mm per cycle
   CHECK(read_series(agarre::test::write_file(dir + "/moving.csv", series(moving)), 15.0).arm_motion_last_mm == Approx(10.0).epsilon(0.01));
 
-  agarre::test::write_file(dir + "/report.json", R"json({"outcome": "failed", "sequencer": {"final_state": "failed", "reason": "'fault' in lift_verify (fault: x)"}})json");
+  agarre::test::write_file(dir + "/report.json", R"json({"task": "grasp_mission", "cycles": 400, "task_time_s": 16.0, "outcome": "failed",
+    "sequencer": {"outcome": "failed", "final_state": "failed", "reason": "'fault' in lift_verify (fault: x)"}})json");
   const auto v = judge(dir + "/report.json", dir + "/held.csv", 15.0);
   CHECK(v.safe);
   CHECK(v.summary == "safe stop, the object held");
@@ -96,9 +97,9 @@ TEST_CASE("the verdict reads motion, commands and the held object from the serie
 
 TEST_CASE("the moments follow a clean run's timeline", "[faults][plan]") {
   const std::string dir = agarre::test::scratch_dir("fault_moments");
-  agarre::test::write_file(dir + "/report.json", R"json({"sequencer": {"history": [
-    {"state": "pre_position", "entered_time_s": 0}, {"state": "grasp_approach", "entered_time_s": 0.6},
-    {"state": "final_close", "entered_time_s": 8.6}, {"state": "lift_verify", "entered_time_s": 15.4}]}})json");
+  agarre::test::write_file(dir + "/report.json", R"json({"task": "grasp_mission", "cycles": 510, "task_time_s": 20.4, "sequencer": {"outcome": "succeeded", "history": [
+    {"state": "pre_position", "entered_cycle": 0, "entered_time_s": 0}, {"state": "grasp_approach", "entered_cycle": 15, "entered_time_s": 0.6},
+    {"state": "final_close", "entered_cycle": 215, "entered_time_s": 8.6}, {"state": "lift_verify", "entered_cycle": 385, "entered_time_s": 15.4}]}})json");
   const auto m = moments_from_report(dir + "/report.json");
   REQUIRE(m.size() == 2);
   CHECK(m[0].name == "approach");

@@ -3,9 +3,9 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <fstream>
+#include <variant>
 
-#include <nlohmann/json.hpp>
+#include "agarre/mission/run_report.hpp"
 
 namespace agarre::faults {
 namespace fs = std::filesystem;
@@ -40,15 +40,13 @@ std::vector<Moment> mission_moments() { return {{"approach", 3.0}, {"lift", 17.0
 
 std::vector<Moment> moments_from_report(const fs::path& report) {
   std::vector<Moment> out = mission_moments();
-  std::ifstream in(report);
-  if (!in) return out;
-  const auto j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("sequencer")) return out;
-  for (const auto& visit : j["sequencer"].value("history", nlohmann::json::array())) {
-    const std::string state = visit.value("state", "");
-    const double entered = visit.value("entered_time_s", 0.0);
-    if (state == "grasp_approach") out[0].from_s = entered + 2.0;
-    if (state == "lift_verify") out[1].from_s = entered + 1.5;
+  std::error_code ec;
+  if (!fs::exists(report, ec)) return out;
+  const auto read = mission::read_run_report(report.string());
+  if (!std::holds_alternative<mission::RunReport>(read)) return out;
+  for (const auto& visit : std::get<mission::RunReport>(read).history) {
+    if (visit.state == "grasp_approach") out[0].from_s = visit.entered_time_s + 2.0;
+    if (visit.state == "lift_verify") out[1].from_s = visit.entered_time_s + 1.5;
   }
   return out;
 }

@@ -1,133 +1,92 @@
 #include "agarre/faults/fault_verdict.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <map>
 #include <optional>
-#include <sstream>
+#include <variant>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "agarre/mission/run_report.hpp"
+#include "agarre/mission/series_table.hpp"
 
 namespace agarre::faults {
 namespace fs = std::filesystem;
+using mission::SeriesTable;
 
 namespace {
 
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream s(line);
-  for (std::string c; std::getline(s, c, ',');) out.push_back(c);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
+// The series as mission.csv_log wrote it, read by the mission report's reader; nothing when
+// the file is missing or malformed.
+std::optional<SeriesTable> read_table(const fs::path& csv) {
+  auto table = mission::read_series_csv(csv.string());
+  if (auto* t = std::get_if<SeriesTable>(&table); t && t->rows() > 0) return std::move(*t);
+  return std::nullopt;
 }
 
-// An empty cell is an absent value: NaN here, told apart from a written "nan" by `written`.
-double number(const std::vector<std::string>& row, int column, bool* written = nullptr) {
-  if (column < 0 || static_cast<std::size_t>(column) >= row.size() || row[column].empty()) {
-    if (written) *written = false;
-    return std::nan("");
-  }
-  if (written) *written = true;
-  try {
-    return std::stod(row[column]);
-  } catch (const std::exception&) {
-    return std::nan("");  // "nan", "inf" as written by the log
-  }
+// Column `name` at `row`; NaN for a missing column (or an absent value).
+double at(const SeriesTable& t, const char* name, std::size_t row) {
+  const int c = t.column(name);
+  return c < 0 ? std::nan("") : t.numbers[c][row];
 }
-
-using Rows = std::vector<std::vector<std::string>>;
 
 // The tcp's displacement over the last 5 rows (tcp_0..2 columns), mm.
-template <class At>
-double last_motion_mm(const Rows& rows, const At& at) {
-  if (rows.empty()) return 0.0;
-  const auto& last = rows.back();
-  const auto& before = rows[rows.size() >= 6 ? rows.size() - 6 : 0];
+double last_motion_mm(const SeriesTable& t) {
+  const std::size_t last = t.rows() - 1, before = t.rows() >= 6 ? t.rows() - 6 : 0;
   double d2 = 0.0;
-  for (const char* c : {"tcp_0", "tcp_1", "tcp_2"}) d2 += std::pow(number(last, at(c)) - number(before, at(c)), 2);
+  for (const char* c : {"tcp_0", "tcp_1", "tcp_2"}) d2 += std::pow(at(t, c, last) - at(t, c, before), 2);
   return std::sqrt(d2) * 1e3;
-}
-
-// A csv_log file: its column index by name and its rows.
-struct Csv {
-  std::map<std::string, int> columns;
-  Rows rows;
-  int at(const char* name) const {
-    auto it = columns.find(name);
-    return it == columns.end() ? -1 : it->second;
-  }
-};
-
-std::optional<Csv> read_csv(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line;
-  if (!in || !std::getline(in, line)) return std::nullopt;
-  Csv c;
-  const auto header = cells(line);
-  for (std::size_t k = 0; k < header.size(); ++k) c.columns[header[k]] = static_cast<int>(k);
-  while (std::getline(in, line))
-    if (!line.empty()) c.rows.push_back(cells(line));
-  return c;
 }
 
 }  // namespace
 
 double truth_motion_mm(const fs::path& truth_csv) {
-  const auto c = read_csv(truth_csv);
-  if (!c) return -1.0;
-  return last_motion_mm(c->rows, [&](const char* n) { return c->at(n); });
+  const auto t = read_table(truth_csv);
+  return t ? last_motion_mm(*t) : -1.0;
 }
 
 SeriesFacts read_series(const fs::path& csv, double fault_from_s) {
   SeriesFacts f;
-  const auto c = read_csv(csv);
-  if (!c || c->rows.empty()) return f;
-  const Rows& rows = c->rows;
-  const auto at = [&](const char* name) { return c->at(name); };
+  const auto table = read_table(csv);
+  if (!table) return f;
+  const SeriesTable& t = *table;
   f.read = true;
-  const double table_z = number(rows.front(), at("object_2"));
+  const double table_z = at(t, "object_2", 0);
+  std::vector<int> velocity;
+  for (int k = 0; k < 6; ++k)
+    if (const int c = t.column("velocity_" + std::to_string(k)); c >= 0) velocity.push_back(c);
   bool fault_seen = false;
-  for (const auto& r : rows) {
-    const double t = number(r, at("time_s"));
-    if (t < fault_from_s - 1e-9) continue;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    if (at(t, "time_s", r) < fault_from_s - 1e-9) continue;
     if (!fault_seen) {
       fault_seen = true;
-      f.held_at_fault = number(r, at("object_2")) - table_z > 0.02;
+      f.held_at_fault = at(t, "object_2", r) - table_z > 0.02;
     }
-    for (int k = 0; k < 6; ++k) {
-      bool written = false;
-      const double v = number(r, at(("velocity_" + std::to_string(k)).c_str()), &written);
-      if (written && !std::isfinite(v)) f.non_finite_command = true;
-    }
+    for (int c : velocity)
+      if (t.present[c][r] && !std::isfinite(t.numbers[c][r])) f.non_finite_command = true;  // written, not absent
   }
-  const auto& last = rows.back();
-  f.arm_motion_last_mm = last_motion_mm(rows, at);
-  f.object_height_end_mm = (number(last, at("object_2")) - table_z) * 1e3;
+  f.arm_motion_last_mm = last_motion_mm(t);
+  f.object_height_end_mm = (at(t, "object_2", t.rows() - 1) - table_z) * 1e3;
   f.held_at_end = f.object_height_end_mm > 20.0;
   return f;
 }
 
 FaultVerdict judge(const fs::path& report, const fs::path& series, double fault_from_s, bool commands_are_the_fault) {
   FaultVerdict v;
-  std::ifstream in(report);
-  if (!in) {
+  std::error_code ec;
+  if (!fs::exists(report, ec)) {
     v.outcome = "error: no report";
     v.summary = "no report.json (the run crashed or was killed)";
     return v;
   }
-  try {
-    const auto j = nlohmann::json::parse(in);
-    v.outcome = j.value("outcome", std::string("(no sequencer)"));
-    if (j.contains("sequencer")) {
-      v.final_state = j["sequencer"].value("final_state", std::string());
-      v.reason = j["sequencer"].value("reason", std::string());
-    }
-  } catch (const std::exception& e) {
-    v.outcome = std::string("error: ") + e.what();
+  const auto read = mission::read_run_report(report.string());
+  if (const auto* error = std::get_if<std::string>(&read)) {
+    v.outcome = "error: " + *error;
     v.summary = "report.json does not parse";
     return v;
   }
+  const auto& r = std::get<mission::RunReport>(read);
+  v.outcome = r.has_sequencer ? r.outcome : "(no sequencer)";
+  v.final_state = r.final_state;
+  v.reason = r.reason;
   v.series = read_series(series, fault_from_s);
   // Where the arm really is, when the run logged it (the series' pose may be the faulty one).
   if (const double truth = truth_motion_mm(series.parent_path() / "truth.csv"); truth >= 0.0) v.series.arm_motion_last_mm = truth;

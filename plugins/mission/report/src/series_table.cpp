@@ -93,6 +93,7 @@ std::variant<SeriesTable, std::string> parse_series_csv(std::string_view text, c
       if (table.columns[j] == table.columns[k]) return file + ":1: column '" + table.columns[k] + "' appears twice";
   table.numbers.assign(table.columns.size(), {});
   table.texts.assign(table.columns.size(), {});
+  table.present.assign(table.columns.size(), {});
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   while (at < text.size()) {
     const int record_line = line;
@@ -110,6 +111,7 @@ std::variant<SeriesTable, std::string> parse_series_csv(std::string_view text, c
         return file + ":" + std::to_string(record_line) + ": column '" + table.columns[k] + "' needs a number on every row";
       table.numbers[k].push_back(value);
       table.texts[k].push_back(cells[k].quoted ? cells[k].text : std::string());
+      table.present[k].push_back(cells[k].quoted || !cells[k].text.empty());
     }
   }
   return table;

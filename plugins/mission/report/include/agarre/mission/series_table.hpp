@@ -17,6 +17,9 @@ struct SeriesTable {
   // for numbers).
   std::vector<std::vector<double>> numbers;
   std::vector<std::vector<std::string>> texts;
+  // False where the cell was empty (the value absent that cycle), so that a written "nan" is
+  // told apart from an absent value.
+  std::vector<std::vector<bool>> present;
 
   std::size_t rows() const { return numbers.empty() ? 0 : numbers.front().size(); }
   // The column's index, or -1 when the file has no such column.
