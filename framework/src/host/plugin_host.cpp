@@ -8,8 +8,6 @@
 #include <cxxabi.h>
 #include <dlfcn.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <boost/dll/shared_library.hpp>

@@ -39,7 +39,7 @@ class LiftVerify final : public Component {
     }
     // The gripper's own status is a second opinion: one lying sensor neither fakes a slip (which
     // would reopen the fingers and drop the object) nor hides one the other sees.
-    const bool gripper_holds = gripper_status_.get() && gripper_status_.get()->find(": holding") != std::string::npos;
+    const bool gripper_holds = gripper_says_holding(gripper_status_);
     const bool holding = (holding_.get() && *holding_.get()) || gripper_holds;
     const std::string what = touched_.get() && !touched_.get()->empty() ? "'" + *touched_.get() + "'" : "the object";
     velocity_.write() = to_vector(screw_towards(*pose, goal_, gains_));

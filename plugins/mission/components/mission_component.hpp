@@ -29,6 +29,14 @@ class VisitTracker {
   std::optional<std::uint64_t> last_;
 };
 
+// The gripper's own opinion on whether it holds an object: its status (sim.gripper) ends in
+// ": holding 'name'" then. A second signal beside the finger contacts, so that one failing sensor
+// does not decide alone whether the fingers open.
+inline bool gripper_says_holding(const Input<std::string>& gripper_status) {
+  const std::string* s = gripper_status.get();
+  return s && s->find(": holding") != std::string::npos;
+}
+
 // The tool pose from a `tcp_pose` input ([x y z qx qy qz qw], sim.arm's output), or nullopt after
 // writing why not to `status`.
 inline std::optional<Eigen::Isometry3d> read_tcp_pose(const Input<std::vector<double>>& tcp_pose,

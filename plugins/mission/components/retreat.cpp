@@ -36,8 +36,7 @@ class Retreat final : public Component {
       // is taken as held when either says so, or when the contacts say nothing at all (a
       // silent sensor must not make the stop open the fingers in mid-air).
       const bool contacts_hold = holding_.get() ? *holding_.get() : holding_.connected();
-      const bool gripper_holds = gripper_status_.get() && gripper_status_.get()->find(": holding") != std::string::npos;
-      const bool holding = contacts_hold || gripper_holds;
+      const bool holding = contacts_hold || gripper_says_holding(gripper_status_);
       command_ = holding && holding_command_ != "same" ? holding_command_ : gripper_command_;
       held_at_start_ = holding;
       goal_set_ = false;

@@ -1,4 +1,3 @@
-#include "yaml_syntax.hpp"
 #include "filestorage_fields.hpp"
 
 #include <tinyxml2.h>
@@ -9,6 +8,7 @@
 
 #include "number_format.hpp"
 #include "xml_errors.hpp"
+#include "yaml_syntax.hpp"
 
 namespace agarre::vision {
 namespace {
@@ -109,20 +109,7 @@ std::unique_ptr<cv::FileStorage> open_file_storage(const std::string& text, Diag
   if (lead != '<' && lead != '{') {
     // OpenCV 4.6's YAML parser never returns on some malformed documents ("----/" then two
     // lines; a matrix whose keys lose their indentation; found by tests/fuzz/calibration_fuzz.cpp):
-    // libyaml checks the syntax first.
-    // libyaml reads "----/" as the start of a plain text, which OpenCV's parser loops on: a line
-    // of three dashes and more is refused too (no calibration file has one).
-    std::size_t line_start = 0;
-    for (int line = 1; line_start < text.size(); ++line) {
-      const std::size_t end = std::min(text.find('\n', line_start), text.size());
-      if (text.compare(line_start, 3, "---") == 0 && line_start + 3 < end && text[line_start + 3] != ' ' && text[line_start + 3] != '\r') {
-        sink.error("syntax error: '" + text.substr(line_start, std::min<std::size_t>(end - line_start, 20)) +
-                       "' is not a YAML document marker ('---' alone or followed by a space)",
-                   line);
-        return nullptr;
-      }
-      line_start = end + 1;
-    }
+    // the syntax is screened first (yaml_syntax.hpp).
     if (const auto problem = yaml_syntax_problem(source)) {
       sink.error("syntax error: " + problem->what, std::max(1, problem->line - line_offset));
       return nullptr;

@@ -2,9 +2,30 @@
 
 #include <yaml.h>
 
+#include <algorithm>
+
 namespace agarre::vision {
 
+namespace {
+
+// libyaml reads "----/" as the start of a plain text, which OpenCV's parser loops on: a line of
+// three dashes and more is refused (no calibration file has one).
+std::optional<YamlProblem> bad_document_marker(const std::string& text) {
+  std::size_t line_start = 0;
+  for (int line = 1; line_start < text.size(); ++line) {
+    const std::size_t end = std::min(text.find('\n', line_start), text.size());
+    if (text.compare(line_start, 3, "---") == 0 && line_start + 3 < end && text[line_start + 3] != ' ' && text[line_start + 3] != '\r')
+      return YamlProblem{line, "'" + text.substr(line_start, std::min<std::size_t>(end - line_start, 20)) +
+                                   "' is not a YAML document marker ('---' alone or followed by a space)"};
+    line_start = end + 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<YamlProblem> yaml_syntax_problem(const std::string& text) {
+  if (auto marker = bad_document_marker(text)) return marker;
   // OpenCV writes "%YAML:1.0", which is not a YAML directive; the rest of its files is YAML.
   // The line is blanked (not removed: line numbers stay), since a real directive would need
   // the "---" that OpenCV's files may leave out.

@@ -13,8 +13,9 @@ struct YamlProblem {
   std::string what;
 };
 
-// The first syntax error of `text` (OpenCV's "%YAML:1.0" first line left out), or nothing.
-// Linear in the text's size.
+// The first syntax error of `text` (OpenCV's "%YAML:1.0" first line left out), or a line of
+// three dashes and more (which libyaml accepts and OpenCV loops on), or nothing. Linear in the
+// text's size.
 std::optional<YamlProblem> yaml_syntax_problem(const std::string& text);
 
 }  // namespace agarre::vision
