@@ -20,7 +20,8 @@ add_executable(agarre_hot_swap_tests
   swap_test.cpp
   reload_test.cpp
   task_file_test.cpp
-  control_test.cpp)
+  control_test.cpp
+  control_peer_test.cpp)
 target_link_libraries(agarre_hot_swap_tests PRIVATE agarre_test_support spdlog::spdlog nlohmann_json::nlohmann_json)
 # The swap fixture's folder and the agarre command of this build (absolute paths): only on the
 # files that use them (cmake/AgarrePathDefinitions.cmake).
