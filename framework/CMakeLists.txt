@@ -11,6 +11,7 @@ add_library(agarre_framework SHARED
   src/host/flat_graph.cpp
   src/host/task.cpp
   src/host/executor.cpp
+  src/host/starvation.cpp
   src/host/hot_swap.cpp
   src/host/control_channel.cpp
   src/host/recording.cpp

@@ -111,6 +111,16 @@ TEST_CASE("a step past the executor's deadline fails, and its outputs are droppe
   CHECK_THAT(s.failures[0].what, Catch::EndsWith("(deadline 0.10 s, <executor step_deadline>)"));
 }
 
+TEST_CASE("an instance's first step may take longer than the deadline (one-time work); its second may not", "[fault][watchdog]") {
+  const auto s = run_with_fault(R"(<param name="kind" value="hang"/><param name="hang_s" value="0.3"/><param name="cycles" value="2"/>)",
+                                R"(<executor step_deadline="0.1"/>)", "0");
+  CHECK(s.values[0] == clean()[0]);  // the first step hung 0.3 s and its value still went on
+  CHECK(s.values[1] == -999.0);
+  REQUIRE(s.failures.size() == 1);
+  CHECK(s.failures[0].cycle == 1);
+  CHECK_THAT(s.failures[0].what, Catch::StartsWith("overran its deadline"));
+}
+
 TEST_CASE("a fault refuses a kind its connection cannot carry, naming the kind and the type", "[fault]") {
   auto l = load_text(R"(<task name="f"><clock mode="free"/>
     <component id="camera" type="demo.image_source"/>

@@ -5,7 +5,7 @@ if(NOT TARGET agarre_mission)
   return()
 endif()
 
-add_executable(agarre_mission_tests motion_test.cpp final_close_test.cpp)
+add_executable(agarre_mission_tests motion_test.cpp final_close_test.cpp stillness_test.cpp)
 target_link_libraries(agarre_mission_tests PRIVATE agarre_test_support agarre::mission_motion Catch2::Catch2)
 add_dependencies(agarre_mission_tests agarre_mission)  # the final close's refusal loads the plugin
 agarre_set_warnings(agarre_mission_tests)

@@ -116,6 +116,28 @@ TEST_CASE("a state's timeout (task time) raises the timeout event: safe_stop, th
   CHECK(t.result.cycles == 8);
 }
 
+TEST_CASE("a timeout names the output the stepping nodes wait for, at the head of the chain of absences", "[run]") {
+  MissionSpec spec{{{"pre", "1:positioned"}, {"stop", "2:finished"}}};
+  spec.state_attrs["grasp_approach"] = "timeout_s=\"0.5\"";
+  // ramp -> fault (drops from cycle 2) -> gain -> sink: the sink and the gain both starve; the
+  // fault's output is where the values stop.
+  spec.task_extra = R"(
+  <component id="ramp" type="demo.ramp"/>
+  <component id="gain" type="demo.gain"/>
+  <component id="sink" type="demo.gain"/>
+  <connect from="ramp.value" to="gain.in"/>
+  <connect from="gain.out" to="sink.in"/>
+  <component id="fault" type="test.fault"><param name="kind" value="drop"/><param name="from_cycle" value="2"/></component>
+  <splice output="ramp.value" through="fault"/>
+)";
+  const auto t = run_mission(spec);
+  const auto& r = report_of(t);
+  CHECK(states_of(r) == "pre_position > grasp_approach > safe_stop > failed");
+  CHECK(r.reason ==
+        "'timeout' in grasp_approach (mission: no way out of 'grasp_approach' within 0.5 s; nothing from 'fault.out' this cycle "
+        "(needed by 'gain' and others))");
+}
+
 TEST_CASE("safe_stop ends by its own default timeout when nothing signals 'stopped'", "[run]") {
   MissionSpec spec{{{"pre", "1:positioned"}, {"approach", "1:lost"}}};
   spec.sequencer_params = "    <param name=\"max_reacquire\" value=\"0\"/>\n    <param name=\"safe_stop_timeout_s\" value=\"0.3\"/>\n";

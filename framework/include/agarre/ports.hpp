@@ -43,6 +43,8 @@ class InputBase {
   // Connects to `source`; `delay` cycles > 0 gives the input its own delay line.
   void bind(const SlotBase* source, unsigned delay);
   void unbind() { source_ = nullptr; delay_line_.clear(); }
+  // The connected output's slot (before any delay line); null when unconnected.
+  const SlotBase* source() const { return source_; }
   // Points at another source of the same type, keeping the delay line (hot swap).
   void retarget(const SlotBase* source) { source_ = source; }
   unsigned delay() const { return static_cast<unsigned>(delay_line_.size()); }

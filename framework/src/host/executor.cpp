@@ -1,4 +1,5 @@
 #include "agarre/host/executor.hpp"
+#include "starvation.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -51,7 +52,11 @@ Executor::Executor(Task& task) : task_(task) {
   active_.assign(task_.nodes().size(), 1);
   step_began_ns_ = std::make_unique<std::atomic<std::int64_t>[]>(task_.nodes().size());
   hang_logged_ns_.assign(task_.nodes().size(), 0);
-  if (task_.sequencer()) sequencer_ = std::make_unique<SequencerRun>(*task_.sequencer());
+  first_step_done_.assign(task_.nodes().size(), nullptr);
+  if (task_.sequencer()) {
+    sequencer_ = std::make_unique<SequencerRun>(*task_.sequencer());
+    sequencer_->on_timeout_describe([this] { return describe_starvation(task_.nodes(), active_); });
+  }
   const unsigned threads = task_.settings().threads;
   std::size_t widest = 0;
   for (const auto& l : task_.levels()) widest = std::max(widest, l.size());
@@ -134,8 +139,12 @@ void Executor::step_node(std::size_t i, const StepContext& base) {
   }
   step_began_ns_[i].store(0);
   // A step that returns past its deadline fails too: its outputs are late, so they are dropped.
+  // Not an instance's first step: on a loaded machine a first render's shader compilation alone
+  // took over 1 s (fault campaign, docs/reliability.md).
+  const bool first_step = first_step_done_[i] != &c;
+  first_step_done_[i] = &c;
   const double deadline = task_.settings().step_deadline_s;
-  if (const double took = std::chrono::duration<double>(clock::now() - began).count(); deadline > 0 && took > deadline)
+  if (const double took = std::chrono::duration<double>(clock::now() - began).count(); !first_step && deadline > 0 && took > deadline)
     fail("overran its deadline: the step took " + seconds(took) + " s (deadline " + seconds(deadline) + " s, <executor step_deadline>)");
 }
 
@@ -152,7 +161,7 @@ void Executor::watch_steps() {
       hang_logged_ns_[i] = began;  // once per hung step
       log_message(LogLevel::error, task_.nodes()[i].path,
                   "watchdog: the step has been running for " + seconds(static_cast<double>(now - began) * 1e-9) +
-                      " s, past its deadline of " + seconds(deadline) + " s (hung?); it fails when it returns");
+                      " s, past its deadline of " + seconds(deadline) + " s (hung?)");
     }
   }
 }

@@ -268,9 +268,10 @@ void SequencerRun::end_of_cycle(const std::vector<Signal>& signals, std::uint64_
   if (limit > 0 && !timeout_raised_ && time_s - report_.history.back().entered_time_s >= limit - 1e-9) {
     timeout_raised_ = true;
     const std::string& state = report_.history.back().state;
-    offer(std::string(Sequencer::kTimeoutEvent),
-          Signal{binding_.name, std::string(Sequencer::kTimeoutEvent),
-                 "no way out of '" + state + "' within " + seconds_text(limit) + " s", cycle, time_s});
+    std::string detail = "no way out of '" + state + "' within " + seconds_text(limit) + " s";
+    if (describe_waiting_)
+      if (const std::string waiting = describe_waiting_(); !waiting.empty()) detail += "; " + waiting;
+    offer(std::string(Sequencer::kTimeoutEvent), Signal{binding_.name, std::string(Sequencer::kTimeoutEvent), detail, cycle, time_s});
   }
 }
 

@@ -1,12 +1,15 @@
 // mission.lift_verify: the control task after the grasp (thesis §6.3.1, left out there; issue 8):
 // lift the object by lift_m, hold it still for hold_s, and check with the finger contacts that it
-// stays between the fingers the whole time.
+// stays between the fingers the whole time. The hold ends only with the tool still at the goal:
+// a late or wrong pose makes the lift overshoot and swing (fault campaign, docs/reliability.md),
+// and a mission must not end "succeeded" with the arm still moving.
 //
 //   tcp_pose --->+----------------------+--> velocity  [vx vy vz wx wy wz] (e frame)
 //   holding  --->| mission.lift_verify  |--> status
 //   touched  --->+----------------------+
 // Signals: verified (held through the lift and the hold), slipped (the contacts lost the object
 // for more than max_lost_cycles cycles in a row).
+#include "agarre/mission/stillness.hpp"
 #include "mission_component.hpp"
 
 namespace agarre::mission {
@@ -23,6 +26,13 @@ class LiftVerify final : public Component {
                       "Cycles in a row with no contact reading at all (absent, not false) after which the step fails: a silent "
                       "sensor is a fault, not a slip")
         .range(0, 1000);
+    declare_parameter("still_m_s", still_m_s_, 0.002,
+                      "The tool counts as still below this speed (from its pose between two cycles)")
+        .range(0.0001, 1.0)
+        .units("m/s");
+    declare_parameter("still_s", still_s_, 0.5, "How long the tool must have been still at the goal before the hold is verified")
+        .range(0.0, 60.0)
+        .units("s");
   }
 
   void step(const StepContext& ctx) override {
@@ -36,6 +46,7 @@ class LiftVerify final : public Component {
       silent_ = 0;
       seen_reading_ = false;
       finished_ = false;
+      stillness_ = StillnessClock(still_m_s_);
     }
     // The gripper's own status is a second opinion: one lying sensor neither fakes a slip (which
     // would reopen the fingers and drop the object) nor hides one the other sees.
@@ -62,12 +73,16 @@ class LiftVerify final : public Component {
       status_.write() = "slipped: the contacts lost " + what;
       return;
     }
-    if (!lifted_at_s_ && reached(*pose, goal_, 0.002, 0.02)) lifted_at_s_ = ctx.time_s();
-    if (lifted_at_s_ && ctx.time_s() - *lifted_at_s_ >= hold_s_) {
+    const bool at_goal = reached(*pose, goal_, 0.002, 0.02);
+    if (!lifted_at_s_ && at_goal) lifted_at_s_ = ctx.time_s();
+    const bool settled = stillness_.update(pose->translation(), at_goal, ctx.time_s(), ctx.period_s()) >= still_s_;
+    if (lifted_at_s_ && ctx.time_s() - *lifted_at_s_ >= hold_s_ && settled) {
       ctx.raise("verified", what + " lifted " + millimetres(lift_m_) + " and held for " + std::to_string(hold_s_) + " s");
       finished_ = true;
     }
-    status_.write() = std::string(lifted_at_s_ ? "holding: " : "lifting: ") + what + (holding ? " between the fingers" : " not felt");
+    const bool held_long_enough = lifted_at_s_ && ctx.time_s() - *lifted_at_s_ >= hold_s_;
+    status_.write() = std::string(lifted_at_s_ ? "holding: " : "lifting: ") + what + (holding ? " between the fingers" : " not felt") +
+                      (held_long_enough ? ", waiting for the arm to be still" : "");
   }
 
  private:
@@ -82,6 +97,8 @@ class LiftVerify final : public Component {
   Output<std::string>& status_ = declare_output<std::string>("status", "lifting, holding, verified or slipped, then ': ' and a sentence");
 
   double lift_m_, hold_s_;
+  double still_m_s_ = 0.002, still_s_ = 0.5;
+  StillnessClock stillness_{still_m_s_};
   int max_lost_cycles_;
   int max_silent_cycles_ = 5;
   int silent_ = 0;

@@ -130,6 +130,9 @@ class Executor {
   std::unique_ptr<SequencerRun> sequencer_;
   // When each node's step began (steady clock, ns; 0 while not stepping): the watchdog reads it.
   std::unique_ptr<std::atomic<std::int64_t>[]> step_began_ns_;
+  // Per node, the instance whose first step is over: a first step (after start or a swap) may
+  // do one-time work (shader compilation, a first search), so the deadline applies from the second.
+  std::vector<const Component*> first_step_done_;
   std::vector<std::int64_t> hang_logged_ns_;  // the step start the watchdog last logged, per node (its thread only)
   std::mutex watchdog_mutex_;
   std::condition_variable watchdog_cv_;

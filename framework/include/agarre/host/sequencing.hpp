@@ -95,6 +95,9 @@ class SequencerRun {
   // The report with an unfinished mission's reason filled in.
   SequencerReport final_report(const std::string& stop_reason) const;
   void on_transition(std::function<void(const SequencerTransition&)> cb) { callbacks_.push_back(std::move(cb)); }
+  // What the state's nodes wait for, asked when a state times out and added to the timeout's
+  // detail (the executor's describe_starvation).
+  void on_timeout_describe(std::function<std::string()> describe) { describe_waiting_ = std::move(describe); }
 
  private:
   void offer(const std::string& event, const Signal& cause);
@@ -105,6 +108,7 @@ class SequencerRun {
   bool timeout_raised_ = false;  // once per visit
   SequencerReport report_;
   std::vector<std::function<void(const SequencerTransition&)>> callbacks_;
+  std::function<std::string()> describe_waiting_;
 };
 
 // `agarre describe` of a sequencer type: states, events, initial state.
