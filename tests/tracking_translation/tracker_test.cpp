@@ -1,5 +1,6 @@
 // The grasp search and tracking filter (thesis §5.4, algorithm 5.2), branch by branch, and a
 // long noisy sequence along which the grasp survives.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -214,6 +215,49 @@ TEST_CASE("with the pads checked, a translated grasp whose pad meets the object 
   GraspTracker thesis(params, std::make_unique<MomentsTranslator>());
   thesis.step(bar(false));
   CHECK(thesis.step(hooked).status == TrackingStatus::tracked);
+}
+
+TEST_CASE("with the pads checked, the tracker starts from the first candidate within its tolerance",
+          "[tracker][pads]") {
+  // The hooked bar on a foot, with an opening of at most 60 px: every feasible grasp with both
+  // pads clear (across the bar beside the hook and the foot, 59 px) fails one test, and the
+  // clear ones rank first whatever they fail; the hook's own grasp (10 px) passes all five
+  // tests, its pads on the bar.
+  cv::Mat image = cv::Mat::zeros(480, 640, CV_8UC1);
+  cv::rectangle(image, cv::Rect(220, 210, 200, 60), 255, cv::FILLED);
+  cv::rectangle(image, cv::Rect(300, 190, 45, 10), 255, cv::FILLED);
+  cv::rectangle(image, cv::Rect(340, 190, 5, 20), 255, cv::FILLED);
+  cv::rectangle(image, cv::Rect(300, 270, 45, 20), 255, cv::FILLED);
+  const vision::ObjectDescription object = describe(image);
+  TrackerParams params = tracker_params();
+  params.evaluation_tolerance = 0;
+  params.search.check_finger_pads = true;
+  params.search.evaluation.gripper.pad_width_px = 20.0;
+  params.search.evaluation.gripper.pad_reach_px = 25.0;
+  params.search.evaluation.gripper.max_opening_px = 60.0;
+
+  grasp::GraspSearcher searcher(params.search);
+  grasp::SearchResult search;
+  REQUIRE(searcher.search(object, search) == grasp::SearchStatus::ok);
+  REQUIRE_FALSE(search.candidates.front().pads_blocked);
+  REQUIRE(search.candidates.front().evaluation.failing > params.evaluation_tolerance);
+  const auto within = std::find_if(search.candidates.begin(), search.candidates.end(), [&](const grasp::GraspCandidate& c) {
+    return c.evaluation.feasible && c.evaluation.failing <= params.evaluation_tolerance;
+  });
+  REQUIRE(within != search.candidates.end());
+
+  // The first candidate alone would be refused on every cycle; the first within the tolerance
+  // is tracked, and the reason says its pads may meet the object.
+  GraspTracker tracker(params, std::make_unique<MomentsTranslator>());
+  const TrackingOutput& out = tracker.step(object);
+  INFO(out.reason);
+  REQUIRE(out.status == TrackingStatus::new_grasp);
+  REQUIRE(out.grasp);
+  REQUIRE(out.evaluation);
+  CHECK(out.evaluation->failing <= params.evaluation_tolerance);
+  CHECK(cv::norm(out.grasp->point1() - within->point1) < 1e-9);
+  CHECK(cv::norm(out.grasp->point2() - within->point2) < 1e-9);
+  CHECK(out.reason.find("finger pads clear") != std::string::npos);
 }
 
 }  // namespace agarre::tracking::test
