@@ -11,6 +11,7 @@ add_executable(agarre_tracking_bspline_tests
   polyline_index_test.cpp
   similarity_test.cpp
   tracker_test.cpp
+  caches_test.cpp
 )
 target_link_libraries(agarre_tracking_bspline_tests PRIVATE agarre_catch_main
   agarre::tracking_bspline opencv_imgcodecs opencv_imgproc Catch2::Catch2)

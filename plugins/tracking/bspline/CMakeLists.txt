@@ -16,6 +16,7 @@ agarre_add_algorithm_library(agarre_tracking_bspline ALIAS tracking_bspline
   src/bspline_tracker.cpp
   src/contour_registration.cpp
   src/spline_cache.cpp
+  src/contour_index_cache.cpp
   src/bspline_translator.cpp
   PUBLIC agarre::tracking_translation agarre::grasp_search opencv_core
   PRIVATE Eigen3::Eigen opencv_imgproc)

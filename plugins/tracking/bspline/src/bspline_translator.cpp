@@ -186,20 +186,24 @@ std::shared_ptr<const CachedSpline> BSplineTranslator::spline_for(const vision::
     carried = registered_newest(object);
   if (carried) carried = fitted(object, std::move(*carried));
   if (carried) return remember(object, std::move(carried->spline), carried->set_up_density);
+  if (auto refused = cache_->refusal(object.external().points)) {
+    reason = std::move(*refused);
+    return nullptr;
+  }
   SetupResult setup = set_up_bspline(object.external(), params_.setup);
   if (!setup.ok) {
     reason = "no B-spline could be set up on the old contour: " + setup.reason;
-    return nullptr;
-  }
-  if (setup.accuracy_px > params_.max_setup_error_px) {
+  } else if (setup.accuracy_px > params_.max_setup_error_px) {
     std::ostringstream why;
     why << "the B-spline set up on the old contour stays " << setup.accuracy_px << " px from it after "
         << setup.iterations << " iterations (> max_setup_error_px " << params_.max_setup_error_px
         << "): grasp points carried on it would be as wrong";
     reason = why.str();
-    return nullptr;
+  } else {
+    return remember(object, std::move(setup.spline));
   }
-  return remember(object, std::move(setup.spline));
+  cache_->insert_refusal(object.external().points, reason);
+  return nullptr;
 }
 
 TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& grasp,
@@ -238,7 +242,7 @@ TranslationResult BSplineTranslator::translate(const grasp::GraspDescription& gr
     return fit.ok && fit.rms_residual_px <= params_.accept_rms_residual_px &&
            fit.inliers >= params_.accept_inlier_fraction * params_.registration.samples;
   };
-  const PolylineIndex new_contour(object.external().points);
+  const PolylineIndex& new_contour = new_contours_.index_of(object.external().points);
   // "No rotation" comes first, and between frames it is mostly the answer: the other rotations
   // (signatures resampled, aligned and turned) are proposed only when it does not fit well.
   std::vector<double> angles{0.0};

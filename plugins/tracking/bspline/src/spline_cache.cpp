@@ -29,4 +29,17 @@ std::shared_ptr<const CachedSpline> SplineCache::insert(CachedSpline entry) {
   return entries_.front();
 }
 
+void SplineCache::insert_refusal(std::vector<cv::Point2d> contour, std::string reason) {
+  const std::lock_guard lock(mutex_);
+  refusals_.emplace_front(std::move(contour), std::move(reason));
+  while (static_cast<int>(refusals_.size()) > std::max(capacity_, 1)) refusals_.pop_back();
+}
+
+std::optional<std::string> SplineCache::refusal(const std::vector<cv::Point2d>& contour) const {
+  const std::lock_guard lock(mutex_);
+  for (const auto& [points, reason] : refusals_)
+    if (points == contour) return reason;
+  return std::nullopt;
+}
+
 }  // namespace agarre::tracking

@@ -10,6 +10,7 @@
 
 #include "agarre/tracking/bspline_rrp.hpp"
 #include "agarre/tracking/bspline_setup.hpp"
+#include "agarre/tracking/contour_index_cache.hpp"
 #include "agarre/tracking/contour_registration.hpp"
 #include "agarre/tracking/grasp_translator.hpp"
 #include "agarre/tracking/spline_cache.hpp"
@@ -89,6 +90,7 @@ class BSplineTranslator final : public GraspTranslator {
 
   BSplineTranslationParams params_;
   std::shared_ptr<SplineCache> cache_;
+  ContourIndexCache new_contours_;  // the grid of the contour translated onto last
   ClosedBSpline last_spline_;
 };
 

@@ -8,6 +8,8 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <opencv2/core/types.hpp>
@@ -47,10 +49,18 @@ class SplineCache {
   // is there already that is checked, or is not and neither is the entry: returns the one kept.
   std::shared_ptr<const CachedSpline> insert(CachedSpline entry);
 
+  // A set-up refused on this contour, and why. The set-up is deterministic: on the same contour
+  // it would be refused again, and algorithm 5.2 translates from an object once per cycle while
+  // it stays in the tracking window (a refused set-up on a 1,200-point beetle costs 2 ms, and it
+  // was paid again on the next cycle before the search).
+  void insert_refusal(std::vector<cv::Point2d> contour, std::string reason);
+  std::optional<std::string> refusal(const std::vector<cv::Point2d>& contour) const;
+
  private:
   const int capacity_;
   mutable std::mutex mutex_;
   std::deque<std::shared_ptr<const CachedSpline>> entries_;  // newest first
+  std::deque<std::pair<std::vector<cv::Point2d>, std::string>> refusals_;  // newest first
 };
 
 }  // namespace agarre::tracking
