@@ -81,6 +81,8 @@ constexpr int kInfluence = 2;
 // The distance of a contour point is measured to the spline's polyline of this many samples per
 // span, over its own span and the two beside it.
 constexpr int kDistanceSamplesPerSpan = 16;
+// The normal correspondences of a span are at least this far apart along it (px).
+constexpr double kNormalSpacingPx = 1.0;
 
 class Fitter {
  public:
@@ -228,7 +230,7 @@ class Fitter {
       error.delete_self = true;  // case 1: the second of the three control points
     else if (!end.found)
       error.delete_next = true;  // case 2: the third
-    const int per_span = params_.samples_per_span;
+    const int per_span = normal_samples(spline, j);
     for (int i = 0; i < per_span; ++i) {
       const double t = j + static_cast<double>(i) / per_span;
       const NormalCorrespondence c =
@@ -251,6 +253,19 @@ class Fitter {
       consider_break(error, span, candidate, distance);
     }
     return error;
+  }
+
+  // The span's normal samples: samples_per_span, fewer on a short span, so that they stay at
+  // least kNormalSpacingPx apart along it (the span is no longer than half its two control
+  // legs). The spans of a refined jagged outline are a few pixels long, and eight normals on
+  // each (0.4 px apart) were a third of a set-up's cost.
+  int normal_samples(const ClosedBSpline& spline, int j) const {
+    const std::vector<cv::Point2d>& controls = spline.control_points();
+    const int count = spline.span_count();
+    const cv::Point2d here = controls[static_cast<std::size_t>(j)];
+    const double bound = 0.5 * (cv::norm(here - controls[static_cast<std::size_t>(wrap(j - 1, count))]) +
+                                cv::norm(controls[static_cast<std::size_t>(wrap(j + 1, count))] - here));
+    return std::clamp(static_cast<int>(std::ceil(bound / kNormalSpacingPx)), 1, params_.samples_per_span);
   }
 
   // Replaces every span whose error exceeds the accuracy by two spans meeting at its break

@@ -30,7 +30,8 @@ struct SetupParams {
   // How far along a spline normal a contour intersection is searched, as a fraction of the
   // contour's bounding-box diagonal: beyond it there is "no correspondence".
   double correspondence_range_fraction = 0.25;
-  // Samples per span at which the normal correspondence is measured.
+  // Samples per span at which the normal correspondence is measured; fewer on a span shorter
+  // than that many pixels, so that they stay at least 1 px apart along it.
   int samples_per_span = 8;
 };
 
