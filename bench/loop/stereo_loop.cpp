@@ -92,14 +92,17 @@ const char* to_string(LoopStage stage) {
   return "?";
 }
 
-StereoLoop::StereoLoop(const vision::StereoCalibration& calibration, const std::filesystem::path& landmark)
-    : calibration_(calibration),
-      binarizer_({}, vision::Polarity::light_objects),
-      extractor_([] {
+LoopPerception::LoopPerception()
+    : binarizer({}, vision::Polarity::light_objects), extractor([] {
         vision::ExtractionParams params;
         params.min_object_area_px = kMinObjectAreaPx;
         return params;
-      }()),
+      }()) {}
+
+StereoLoop::StereoLoop(const vision::StereoCalibration& calibration, const std::filesystem::path& landmark,
+                       LoopPerception& perception)
+    : calibration_(calibration),
+      perception_(perception),
       spline_cache_(std::make_shared<tracking::SplineCache>(tracking::BSplineTranslationParams{}.cached_splines)),
       tracker_(tracker_params(calibration.head),
                std::make_unique<tracking::BSplineTranslator>(tracking::BSplineTranslationParams{}, spline_cache_)),
@@ -110,11 +113,11 @@ StereoLoop::StereoLoop(const vision::StereoCalibration& calibration, const std::
 // The object nearest to where it was last seen (the first time: the largest), as the mission's
 // selection does with criterion "closest".
 std::optional<vision::ObjectDescription> StereoLoop::perceive(vision::CameraSide side, const cv::Mat& image) {
-  if (!binarizer_.binarize(image, binary_).ok) return std::nullopt;
-  if (!extractor_.extract(binary_, objects_).ok) return std::nullopt;
+  if (!perception_.binarizer.binarize(image, perception_.binary).ok) return std::nullopt;
+  if (!perception_.extractor.extract(perception_.binary, perception_.objects).ok) return std::nullopt;
   std::optional<cv::Point2d>& last = last_centroid_[side == vision::CameraSide::left ? 0 : 1];
   const vision::ObjectDescription* chosen = nullptr;
-  for (const vision::ObjectDescription& object : objects_.objects) {
+  for (const vision::ObjectDescription& object : perception_.objects.objects) {
     if (!chosen) {
       chosen = &object;
       continue;

@@ -40,11 +40,25 @@ struct FrameOutcome {
   std::string failure;           // the first stage that gave nothing, and why
 };
 
+// The primary perception's algorithms and buffers. A task builds its perception components once
+// and they keep their buffers from one approach to the next, so the benchmark keeps one for all
+// the silhouettes: a fresh one made the first frame of every silhouette pay its buffers' first
+// use (1.5-3 ms of left perception on a third of the first frames, 0.3 ms once warm).
+struct LoopPerception {
+  LoopPerception();
+  vision::HistogramValleyBinarizer binarizer;
+  vision::ObjectExtractor extractor;
+  cv::Mat binary;
+  vision::ObjectList objects;
+};
+
 class StereoLoop {
  public:
   // `calibration` is the stereo head (its configuration feeds the law); `landmark` the file of
-  // the fingers' segment (plugins/control/data/sim_grasp_landmark.xml).
-  StereoLoop(const vision::StereoCalibration& calibration, const std::filesystem::path& landmark);
+  // the fingers' segment (plugins/control/data/sim_grasp_landmark.xml). `perception` must
+  // outlive the loop; one approach (one loop) uses it at a time.
+  StereoLoop(const vision::StereoCalibration& calibration, const std::filesystem::path& landmark,
+             LoopPerception& perception);
 
   FrameOutcome step(const cv::Mat& left, const cv::Mat& right);
 
@@ -52,16 +66,13 @@ class StereoLoop {
   std::optional<vision::ObjectDescription> perceive(vision::CameraSide side, const cv::Mat& image);
 
   vision::StereoCalibration calibration_;
-  vision::HistogramValleyBinarizer binarizer_;
-  vision::ObjectExtractor extractor_;
+  LoopPerception& perception_;
   // Shared by the two translators, as the tracking plugin's components share theirs.
   std::shared_ptr<tracking::SplineCache> spline_cache_;
   tracking::GraspTracker tracker_;
   std::unique_ptr<tracking::GraspTranslator> stereo_translator_;
   control::TargetGenerator generator_;
   control::ControlLaw law_;
-  cv::Mat binary_;
-  vision::ObjectList objects_;
   std::array<std::optional<cv::Point2d>, 2> last_centroid_;
 };
 

@@ -55,7 +55,8 @@ vision::PlanarPose pose_at(int frame, int frames, double& depth_m) {
   return {0.03 + 0.004 * t, 0.003 * t, (0.5 * frame) * std::numbers::pi / 180.0};
 }
 
-std::vector<Row> run_image(const fs::path& file, const Options& o, const vision::StereoCalibration& calibration) {
+std::vector<Row> run_image(const fs::path& file, const Options& o, const vision::StereoCalibration& calibration,
+                           bench::LoopPerception& perception) {
   std::vector<Row> rows;
   const vision::SilhouetteLoad load = vision::load_silhouette(file, o.size_m, 1e-4);
   if (!load.silhouette) {
@@ -68,7 +69,7 @@ std::vector<Row> run_image(const fs::path& file, const Options& o, const vision:
   appearance.noise_sigma = 3.0;
   vision::PlanarViewRenderer left_renderer(*load.silhouette, size, appearance);
   vision::PlanarViewRenderer right_renderer(*load.silhouette, size, appearance);
-  bench::StereoLoop loop(calibration, o.repo / "plugins/control/data/sim_grasp_landmark.xml");
+  bench::StereoLoop loop(calibration, o.repo / "plugins/control/data/sim_grasp_landmark.xml", perception);
   cv::RNG rng(static_cast<std::uint64_t>(std::hash<std::string>{}(file.filename().string())));
   cv::Mat left, right;
   for (int k = 0; k < o.frames; ++k) {
@@ -160,8 +161,9 @@ int main(int argc, char** argv) {
 
   std::vector<Row> rows;
   const auto start = std::chrono::steady_clock::now();
+  bench::LoopPerception perception;  // kept from one silhouette to the next, as a task's components are
   for (std::size_t i = 0; i < files.size(); ++i) {
-    std::vector<Row> image_rows = run_image(files[i], o, *read.model);
+    std::vector<Row> image_rows = run_image(files[i], o, *read.model, perception);
     rows.insert(rows.end(), image_rows.begin(), image_rows.end());
     if ((i + 1) % 50 == 0 || i + 1 == files.size())
       std::fprintf(stderr, "[%zu/%zu] %.0f s\n", i + 1, files.size(),
