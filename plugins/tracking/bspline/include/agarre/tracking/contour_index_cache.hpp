@@ -1,7 +1,7 @@
 // The segment grid (PolylineIndex) of the contour a translator registers onto last, kept for the
 // next translation onto the same contour: algorithm 5.2 translates every grasp of its tracking
-// window onto the same new object, and each translation built the same grid again (a third of
-// the cost of a translation on a 2,000-point outline).
+// window onto the same new object, and each translation built the same grid again (about a
+// quarter of a translation's time on a 2,000-point outline).
 #pragma once
 
 #include <memory>
