@@ -124,6 +124,9 @@ TEST_CASE("bad object files give file:line sentences") {
     CHECK(load.errors.front() == "/nonexistent/thing.xml: cannot open the object file");
   }
   SECTION("the wrong root") { CHECK(has_error(errors_of("<thing/>"), ":1: the root element is <thing>")); }
+  SECTION("no element at all, only a comment and text (found by fuzzing: a null root was used)") {
+    CHECK(has_error(errors_of("<!-- a comment -->\xf6\xc7object name=\"x\" fric23094</outline>\n"), ":1: the file has no element, expected <object>"));
+  }
   SECTION("an unknown attribute, with its line") {
     const auto errors = errors_of(
         "<object name=\"a\" thickness_m=\"0.01\" density_kg_m3=\"1000\">\n"

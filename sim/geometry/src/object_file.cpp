@@ -48,6 +48,10 @@ class ObjectFileReader {
       return finish();
     }
     const XMLElement* root = doc.RootElement();
+    if (!root) {  // only comments or text: well-formed for tinyxml2 (found by fuzzing)
+      error(1, "the file has no element, expected <object>");
+      return finish();
+    }
     if (std::string(root->Name()) != "object") {
       error(root->GetLineNum(), "the root element is <" + std::string(root->Name()) + ">, expected <object>");
       return finish();
