@@ -1,8 +1,8 @@
-# agarre_add_plugin(NAME SOURCES src... [LINK libs...] [NO_INSTALL])
+# agarre_add_plugin(NAME SOURCES src... [LINK libs...] [NO_INSTALL] [ALLOW_UNDEFINED])
 # Builds a plugin library NAME.so that the agarre host loads at run time. Works in tree
 # and, through find_package(agarre), out of tree.
 function(agarre_add_plugin NAME)
-  cmake_parse_arguments(ARG "NO_INSTALL" "OUTPUT_DIRECTORY" "SOURCES;LINK" ${ARGN})
+  cmake_parse_arguments(ARG "NO_INSTALL;ALLOW_UNDEFINED" "OUTPUT_DIRECTORY" "SOURCES;LINK" ${ARGN})
   if(NOT ARG_SOURCES)
     message(FATAL_ERROR "agarre_add_plugin(${NAME}): no SOURCES given")
   endif()
@@ -34,6 +34,12 @@ function(agarre_add_plugin NAME)
     endif()
     target_link_options(${NAME} PRIVATE -Wl,--version-script=${exports})
     set_property(TARGET ${NAME} APPEND PROPERTY LINK_DEPENDS ${exports})
+  endif()
+  # A symbol no LINK library provides fails the build here, not the first dlopen() on a user's
+  # machine. Not with the sanitizers: their runtime lives in the executable. ALLOW_UNDEFINED is
+  # for the test fixture that is broken in exactly this way.
+  if(NOT ARG_ALLOW_UNDEFINED AND CMAKE_SYSTEM_NAME STREQUAL "Linux" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    target_link_options(${NAME} PRIVATE -Wl,-z,defs)
   endif()
   if(COMMAND agarre_set_warnings)
     agarre_set_warnings(${NAME})

@@ -174,7 +174,7 @@ int ctl_command(const CtlOptions& opts) {
     std::cerr << "ctl: " << error << "\n";
     return exit_run_failed;
   }
-  std::cout << *reply << "\n";
+  std::cout << reply_as_lines(*reply) << "\n";
   return reply->rfind("ok: ", 0) == 0 ? exit_ok : exit_run_failed;
 }
 
@@ -278,7 +278,7 @@ int run_command(const CommonOptions& common, const RunOptions& given) {
     // Detached: a blocking read of standard input cannot be interrupted; the process ends anyway.
     std::thread([swap = hot_swap] {
       for (std::string line; std::getline(std::cin, line);)
-        if (!line.empty()) std::cout << await_reply(swap->submit(line, "console")) << std::endl;
+        if (!line.empty()) std::cout << reply_as_lines(await_reply(swap->submit(line, "console"))) << std::endl;
     }).detach();
   }
 

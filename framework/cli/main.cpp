@@ -12,6 +12,7 @@
 
 #include "agarre/config.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 
 namespace {
 
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "Load, check and run a task");
   run_cmd->add_option("task", run.task_file, "Task XML file")->required();
   run_cmd->add_option("--set", run.sets, "Override a parameter: component.param=value (repeatable)");
-  run_cmd->add_option("--cycles", run.cycles, "Run this many cycles (overrides <run cycles>)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--cycles", run.cycles, "Run this many cycles (overrides <run cycles>)")->check(agarre::cli::whole_number(0, "cycles"));
   run_cmd->add_option("--clock", run.clock, "Override the clock mode")->check(CLI::IsMember({"wall", "free"}));
   run_cmd->add_option("--report", run.report_file, "Write a JSON run report here");
   run_cmd->add_option("--out", run.out_dir,
@@ -65,12 +66,12 @@ int main(int argc, char** argv) {
   double watch_period_s = 0.5;
   run_cmd->add_flag("--watch", watch, "Reload rebuilt plugin libraries and apply task-file changes while running");
   run_cmd->add_option("--watch-period", watch_period_s, "Seconds between two looks at the watched files (0.5)")
-      ->check(CLI::Range(0.01, 60.0));
+      ->check(agarre::cli::finite_between(0.01, 60.0, "seconds"));
 
   CtlOptions ctl;
   auto* ctl_cmd = app.add_subcommand("ctl", "Send a control command to a running task (swap, set, reload, apply, status, log, stop)");
   ctl_cmd->add_option("--socket", ctl.socket, "The run's control socket (default: the only one in the default folder)");
-  ctl_cmd->add_option("--timeout", ctl.timeout_s, "Seconds to wait for the reply")->check(CLI::Range(0.1, 3600.0));
+  ctl_cmd->add_option("--timeout", ctl.timeout_s, "Seconds to wait for the reply")->check(agarre::cli::finite_between(0.1, 3600.0, "seconds"));
   ctl_cmd->add_option("command", ctl.words, "The command and its arguments")->required();
 
   std::string validate_file;

@@ -79,6 +79,10 @@ inline std::string resolve_shown(const Task& task, const std::string& spec, Show
   const TypeTag t = shown.output->type();
   if (!(t == type_tag<double>() || t == type_tag<std::vector<double>>() || t == type_tag<std::string>()))
     return "--show '" + spec + "': output type " + t.str() + " cannot be shown (double, list of double or string only)";
+  if (shown.index >= 0 && t != type_tag<std::vector<double>>())
+    return "--show '" + spec + "': an index needs a list output, and '" + path + "." + port + "' is a " + t.str() + " (drop the [" +
+           std::to_string(shown.index) + "])";
+  if (shown.index < -1 || (name != spec && shown.index < 0)) return "--show '" + spec + "': the index is negative";
   shown.label = port + (shown.index >= 0 ? "[" + std::to_string(shown.index) + "]" : "");
   return {};
 }

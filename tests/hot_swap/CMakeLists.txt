@@ -8,7 +8,12 @@
 set(AGARRE_SWAP_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/swap_fixture)
 set(swap_fixture_targets)
 foreach(variant 1 2 3 4 5)
-  agarre_add_plugin(swap_fixture_v${variant} NO_INSTALL SOURCES swap_fixture.cpp
+  # Variant 4 is a rebuild with an undefined symbol (its load must fail, the old one stay).
+  set(allow_undefined)
+  if(variant EQUAL 4)
+    set(allow_undefined ALLOW_UNDEFINED)
+  endif()
+  agarre_add_plugin(swap_fixture_v${variant} NO_INSTALL ${allow_undefined} SOURCES swap_fixture.cpp
     OUTPUT_DIRECTORY ${AGARRE_SWAP_FIXTURE_DIR}/v${variant})
   set_target_properties(swap_fixture_v${variant} PROPERTIES OUTPUT_NAME swap_fixture)
   target_compile_definitions(swap_fixture_v${variant} PRIVATE SWAP_FIXTURE_VARIANT=${variant})

@@ -198,6 +198,12 @@ TEST_CASE("status, help and log answer without being logged as swaps, stop asks 
   CHECK_THAT(rig.command("help"), StartsWith("ok: commands: swap <component> <type>"));
   CHECK(rig.command("log") == "ok: cycle 1 set scale gain 4 -> ok: scale.gain = 4");
   CHECK(rig.swap().records().size() == 1);
+  // Several entries: one reply line on the socket, one printed line each.
+  rig.cycle();
+  CHECK(rig.command("set scale gain 5") == "ok: scale.gain = 5");
+  const std::string log = rig.command("log");
+  CHECK(log == "ok: cycle 1 set scale gain 4 -> ok: scale.gain = 4\tcycle 2 set scale gain 5 -> ok: scale.gain = 5");
+  CHECK(reply_as_lines(log) == "ok: cycle 1 set scale gain 4 -> ok: scale.gain = 4\n  cycle 2 set scale gain 5 -> ok: scale.gain = 5");
 
   // run() ends after the cycle in which stop was applied.
   rig.task().settings().cycles = 1000;

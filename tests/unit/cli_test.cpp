@@ -96,6 +96,21 @@ TEST_CASE("agarre run runs a task, overrides parameters and writes a report", "[
   CHECK(j["task"] == "demo");
 }
 
+TEST_CASE("bad option values are told in words: what was expected and what was given", "[cli]") {
+  const std::string demo = source_dir() + "/tasks/demo.xml";
+  const auto minus = agarre_cli("run -q " + demo + " --cycles -1");
+  CHECK(minus.code == 2);
+  CHECK_THAT(minus.output, Catch::Contains("expects a whole number of cycles, 0 or more, not '-1'"));
+  CHECK(minus.output.size() < 300);  // not the type's whole range
+  CHECK_THAT(agarre_cli("run -q " + demo + " --cycles 1e3").output, Catch::Contains("not '1e3'"));
+  const auto nan = agarre_cli("run -q " + demo + " --watch --watch-period nan");
+  CHECK(nan.code == 2);
+  CHECK_THAT(nan.output, Catch::Contains("expects seconds between 0.01 and 60, not 'nan'"));
+  const auto index = agarre_cli("run -q " + demo + " --cycles 2 --show damping.out[1]");
+  CHECK(index.code == 2);
+  CHECK_THAT(index.output, Catch::Contains("--show 'damping.out[1]': an index needs a list output, and 'damping.out' is a double"));
+}
+
 TEST_CASE("usage errors exit 2, unknown types for describe exit 4", "[cli]") {
   CHECK(agarre_cli("").code == 2);
   CHECK(agarre_cli("frobnicate").code == 2);

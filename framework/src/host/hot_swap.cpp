@@ -374,13 +374,20 @@ std::string HotSwap::status() const {
   return out.str();
 }
 
+std::string reply_as_lines(std::string reply) {
+  for (std::size_t at = reply.find(HotSwap::kEntrySeparator); at != std::string::npos;
+       at = reply.find(HotSwap::kEntrySeparator, at + 3))
+    reply.replace(at, 1, "\n  ");
+  return reply;
+}
+
 std::string HotSwap::log_text() const {
   std::lock_guard lock(mutex_);
   if (records_.empty()) return "no swap yet";
   std::ostringstream out;
   const std::size_t first = records_.size() > 20 ? records_.size() - 20 : 0;
   for (std::size_t i = first; i < records_.size(); ++i)
-    out << (i > first ? " | " : "") << "cycle " << records_[i].cycle << " " << records_[i].request << " -> "
+    out << (i > first ? std::string(1, kEntrySeparator) : "") << "cycle " << records_[i].cycle << " " << records_[i].request << " -> "
         << records_[i].result;
   return out.str();
 }

@@ -52,6 +52,9 @@ struct HotSwapOptions {
 
 class FileWatch;
 
+// A reply as it is printed: one line per entry (kEntrySeparator), entries after the first indented.
+std::string reply_as_lines(std::string reply);
+
 class HotSwap {
  public:
   HotSwap(Task& task, Executor& executor, PluginHost& host, HotSwapOptions options = {});
@@ -74,6 +77,9 @@ class HotSwap {
   // Applied requests, oldest first (the last kMaxRecords).
   std::vector<SwapRecord> records() const;
   static constexpr std::size_t kMaxRecords = 10000;
+  // A reply is one line on the control socket; a reply of several entries (`log`) separates them
+  // with this, and `agarre ctl` and the console print one entry per line (reply_as_lines).
+  static constexpr char kEntrySeparator = '\t';
 
  private:
   struct Pending {
