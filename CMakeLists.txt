@@ -43,6 +43,10 @@ include(AgarrePlugin)
 include(AgarreAlgorithmLibrary)
 include(AgarrePathDefinitions)
 
+# The MPEG-7 silhouettes that tests, benchmarks and examples read: in the repository, so that a
+# clone alone has them (data/README.md says where they come from and under which terms).
+set(AGARRE_MPEG7_DIR "${PROJECT_SOURCE_DIR}/data/mpeg7-dev")
+
 add_subdirectory(framework)
 add_subdirectory(plugins)
 if(AGARRE_WITH_SIM AND AGARRE_WITH_VISION)
@@ -68,6 +72,12 @@ agarre_use_precompiled_headers()
 
 install(DIRECTORY behaviors/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/behaviors)
 install(DIRECTORY tasks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/tasks)
+# The images tasks/data/grasp_examples.txt lists (paths relative to it), at the same place
+# relative to the installed tasks.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tasks/data/grasp_examples.txt)
+file(STRINGS tasks/data/grasp_examples.txt agarre_example_images REGEX "^[^#].*\\.png$")
+list(TRANSFORM agarre_example_images REPLACE "^\\.\\./\\.\\./" "")
+install(FILES ${agarre_example_images} DESTINATION ${CMAKE_INSTALL_DATADIR}/agarre/data/mpeg7-dev)
 include(AgarreInstall)
 
 # `cmake --build <dir> --target plugin-reference` regenerates docs/plugin-reference.md.

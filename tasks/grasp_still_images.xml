@@ -5,7 +5,7 @@
      drawn on it and written as a PNG. One image per cycle; the task ends after the last.
      From the source root:  agarre run tasks/grasp_still_images.xml
      Input: tasks/data/grasp_examples.txt, 256x256 MPEG-7 silhouettes from
-     ../shared/datasets/mpeg7-dev; set camera.left to another list file or to a folder of
+     data/mpeg7-dev; set camera.left to another list file or to a folder of
      images of one size (vision.stereo_sequence refuses images of another size).
      Results: out/grasp/frame_*.png and out/grasp/times.txt -->
 <task name="grasp_still_images" doc="Perception and grasp search on still images, written as annotated PNGs.">

@@ -38,9 +38,6 @@ else()
   set(AGARRE_GL_TEST_PROPERTIES "")
 endif()
 
-set(AGARRE_MPEG7_DIR "${PROJECT_SOURCE_DIR}/../shared/datasets/mpeg7-dev"
-    CACHE PATH "Folder of the MPEG-7 CE-Shape-1 silhouettes (PNG) used by the vision tests")
-
 # Every test folder with a CMakeLists.txt (unit, xml, fixtures, contract, alloc, vision_*, ...).
 file(GLOB test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT test_dirs)

@@ -86,7 +86,7 @@ struct Comparisons {
 // over all pairs of points.
 Comparisons compare(int step) {
   const auto paths = mpeg7_images();
-  INFO("MPEG-7 folder (CMake cache variable AGARRE_MPEG7_DIR): " << AGARRE_MPEG7_DIR);
+  INFO("MPEG-7 folder (data/mpeg7-dev): " << AGARRE_MPEG7_DIR);
   REQUIRE(paths.size() >= 700);
   // A gripper that opens to any size: the comparison is about the criteria, not the reach.
   const SearchParams params = test::params_for(1e4);

@@ -109,7 +109,7 @@ TEST_CASE("on MPEG-7 shapes the three translations hold under similarities", "[t
   BSplineTranslator bspline;
   const auto check = [](GraspTranslator& translator, const char* name, double bound) {
     const cv::Mat mask = mpeg7_mask(name);
-    INFO("MPEG-7 folder (CMake cache variable AGARRE_MPEG7_DIR): " << AGARRE_MPEG7_DIR << ", shape " << name);
+    INFO("MPEG-7 folder (data/mpeg7-dev): " << AGARRE_MPEG7_DIR << ", shape " << name);
     REQUIRE(!mask.empty());
     const double e = worst_error(translator, mask, similarities(), similarity(0, 1.0, {}), 25.0);
     std::printf("%s, similarities, noise 25: worst error %s %.2f px\n", name, std::string(translator.name()).c_str(), e);

@@ -1,4 +1,4 @@
-// The MPEG-7 CE-Shape-1 silhouettes (700 images of ../shared/datasets/mpeg7-dev, threshold > 0):
+// The MPEG-7 CE-Shape-1 silhouettes (the 700 images of data/mpeg7-dev, threshold > 0):
 // every image yields an object whose contour and moments agree with OpenCV's own on the same
 // mask, and the contour-length error of m-sampling (thesis §4.2.2, after Inesta) is measured.
 // The images are loaded once; the whole test takes about a second.
@@ -79,7 +79,7 @@ void sort_sets(std::vector<std::vector<cv::Point>>& sets) {
 TEST_CASE("MPEG-7 silhouettes: contours and moments agree with OpenCV's, and m-sampling lengths",
           "[mpeg7][m-sampling]") {
   const auto& images = silhouettes();
-  INFO("dataset folder: " << AGARRE_MPEG7_DIR << " (set the CMake cache variable AGARRE_MPEG7_DIR)");
+  INFO("dataset folder: " << AGARRE_MPEG7_DIR << " (data/mpeg7-dev of the repository)");
   REQUIRE(images.size() == 700);
 
   HistogramValleyBinarizer binarizer({}, Polarity::light_objects);
