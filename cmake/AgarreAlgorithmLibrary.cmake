@@ -1,10 +1,10 @@
 # agarre_add_algorithm_library(<target> ALIAS <name> SOURCES src... [PUBLIC libs...] [PRIVATE libs...])
-# A framework-free static library of thesis algorithms (DESIGN.md: algorithms are libraries,
+# A framework-free static library of thesis algorithms (docs/design-decisions.md, "Algorithms are libraries, plugins are thin":
 # plugins are thin), linked into plugins. Its public headers are in include/ beside the
 # CMakeLists, its private ones in src/; it is available as agarre::<name>.
 # Built as plugins need it: position-independent; hidden visibility and, with g++,
 # -fno-gnu-unique, so that it brings no exported or STB_GNU_UNIQUE symbols into a plugin
-# (either keeps a plugin mapped after dlclose(); PLATFORM_NOTES, Boost.DLL).
+# (either keeps a plugin mapped after dlclose(); docs/platform-notes.md, "Plugin loading and unloading").
 function(agarre_add_algorithm_library TARGET)
   cmake_parse_arguments(ARG "" "ALIAS" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   if(NOT ARG_SOURCES OR NOT ARG_ALIAS)

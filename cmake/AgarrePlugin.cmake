@@ -18,7 +18,7 @@ function(agarre_add_plugin NAME)
     set_target_properties(${NAME} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${AGARRE_BUILD_PLUGIN_DIR})
   endif()
   # Without this g++ marks some symbols STB_GNU_UNIQUE and dlclose() never unmaps the
-  # library, so a rebuilt plugin could not be reloaded (PLATFORM_NOTES, Boost.DLL).
+  # library, so a rebuilt plugin could not be reloaded (docs/platform-notes.md, "Plugin loading and unloading").
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     target_compile_options(${NAME} PRIVATE -fno-gnu-unique)
   endif()

@@ -18,7 +18,7 @@
 # entry from any clone (AgarreBuildTools.cmake).
 #
 # Left out: targets without agarre's warning flags (agarre_set_warnings), targets in a folder
-# that changes CMAKE_CXX_FLAGS, targets compiled as C++17 (the Boost.MSM machines, PLATFORM_NOTES), and sources
+# that changes CMAKE_CXX_FLAGS, targets compiled as C++17 (the Boost.MSM machines, docs/platform-notes.md), and sources
 # that define CATCH_CONFIG_MAIN or CATCH_CONFIG_RUNNER (Catch2 must see the macro before its
 # header, which the precompiled header would include first).
 

@@ -1,4 +1,4 @@
-# The simulation (DESIGN.md "Simulation", issue 7): a Bullet scene with a table, objects made
+# The simulation (docs/design-decisions.md, "Simulation"; issue 7): a Bullet scene with a table, objects made
 # from 2D shapes, a URDF arm with a parallel-jaw gripper, and a stereo head rendered offscreen.
 #   geometry/    polygons with holes, convex decomposition, extrusion, mass properties (no Bullet)
 #   render/      the offscreen renderer (EGL surfaceless, EGL device, OSMesa)

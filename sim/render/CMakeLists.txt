@@ -3,7 +3,7 @@
 # triangle meshes with grey materials and one directional light, grey/depth/mask images at the
 # calibration's intrinsics, and the sensor model (noise, blur, gain).
 # libEGL and libOSMesa are loaded with dlopen and every GL function through the backend's
-# GetProcAddress: nothing links libGL, libOpenGL, libEGL or libOSMesa (PLATFORM_NOTES: OSMesa and
+# GetProcAddress: nothing links libGL, libOpenGL, libEGL or libOSMesa (docs/platform-notes.md: OSMesa and
 # libGL in one process clash), and a machine without one of them still gets the others.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 # Only the headers of libegl-dev and libgl-dev (EGL/egl.h, GL/glcorearb.h) are used.

@@ -1,5 +1,5 @@
 // sequencing.arbiter: combines the velocity commands of concurrent behaviors into the one the
-// arm gets, by an explicit policy (DESIGN.md "Sequencing and concurrency", thesis §7.3).
+// arm gets, by an explicit policy (docs/design-decisions.md, "Sequencing and concurrency"; thesis §7.3).
 //
 //              +---------------- sequencing.arbiter ----------------+
 //   in0..in3 ->|  [optional] a behavior's command; absent: silent   |--> out     combined command

@@ -1,5 +1,5 @@
 # The grasp-mission machine in Boost.MSM. Boost 1.74's MSM does not compile as C++20 with g++ 12
-# (PLATFORM_NOTES), so this library is C++17 and links nothing of the framework (whose headers
+# (docs/platform-notes.md), so this library is C++17 and links nothing of the framework (whose headers
 # are C++20); its header is plain C++ and hides every Boost type. Static, PIC, hidden
 # visibility and -fno-gnu-unique, as agarre_add_algorithm_library does for the C++20 ones.
 add_library(agarre_sequencing_mission STATIC src/grasp_mission_machine.cpp)

@@ -1,6 +1,6 @@
 // The OpenGL 3.3 core functions the renderer calls, as a table of pointers loaded through the
 // backend's GetProcAddress (eglGetProcAddress or OSMesaGetProcAddress): nothing links libGL or
-// libOpenGL, so OSMesa and EGL can live in one process (PLATFORM_NOTES "Offscreen rendering").
+// libOpenGL, so OSMesa and EGL can live in one process (docs/platform-notes.md, "Offscreen rendering").
 #pragma once
 
 #include <GL/glcorearb.h>

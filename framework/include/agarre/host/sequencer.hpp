@@ -1,4 +1,4 @@
-// The sequencer plugin kind (thesis §7.3; DESIGN.md "Sequencing and concurrency"): a state
+// The sequencer plugin kind (thesis §7.3; docs/design-decisions.md, "Sequencing and concurrency"): a state
 // machine a plugin exports as it exports components. It declares its states (some terminal,
 // with an outcome), its events and its parameters in the constructor; the task XML binds
 // states to behaviors and component signals to events (<sequencer>, docs/task-xml.md).

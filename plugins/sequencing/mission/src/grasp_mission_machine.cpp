@@ -3,7 +3,7 @@
 // fault -> safe_stop -> failed. The submachine leaves through two exit points: done (to
 // succeeded) and give_up (a recovery limit reached, to safe_stop). Nesting keeps both tables
 // under MPL's 20 rows without writing "timeout from every state" nine times.
-// Compiled as C++17 (PLATFORM_NOTES, Boost 1.74); the header hides every Boost type.
+// Compiled as C++17 (docs/platform-notes.md, Boost 1.74); the header hides every Boost type.
 // Transitions: the two tables below; the reasons a mission ends are built by the actions.
 #include <optional>
 #include "agarre/sequencing/grasp_mission_machine.hpp"

@@ -1,5 +1,5 @@
 // Which offscreen OpenGL implementation renders the simulated cameras (issue 7 "Stereo head",
-// PLATFORM_NOTES "Offscreen rendering"): no GPU and no X server are needed. "auto" tries EGL
+// docs/platform-notes.md, "Offscreen rendering"): no GPU and no X server are needed. "auto" tries EGL
 // surfaceless, then the EGL device platform, then OSMesa.
 #pragma once
 

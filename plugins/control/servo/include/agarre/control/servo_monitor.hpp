@@ -1,6 +1,6 @@
 // The status signals of the control law computed from its error over time: converged (the
 // error stays below a threshold for some cycles) and diverging (it keeps growing), which a
-// sequencer turns into events (DESIGN.md, "converged", §6.3.1: "the use of this control law
+// sequencer turns into events (docs/design-decisions.md, "converged", §6.3.1: "the use of this control law
 // should stop as soon as one of the restrictions fails").
 #pragma once
 

@@ -1,4 +1,4 @@
-// Combining the commands of concurrent behaviors into one (DESIGN.md "Sequencing and
+// Combining the commands of concurrent behaviors into one (docs/design-decisions.md, "Sequencing and
 // concurrency"; thesis §7.3): priority / suppression and inhibition as in subsumption, and the
 // weighted sum of motor schemas. Plain C++, no framework dependency.
 #pragma once

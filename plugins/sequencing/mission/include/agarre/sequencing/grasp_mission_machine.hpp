@@ -2,7 +2,7 @@
 // grasp approach that §6.3.1 leaves out): pre-position, approach, final close, lift and verify,
 // with recovery from a lost object, an infeasible target and a lost contact or slip, and a safe
 // stop on timeout or fault. Written with Boost.MSM in a C++17 translation unit (Boost 1.74's
-// MSM does not compile as C++20, PLATFORM_NOTES); this header is plain C++ for both.
+// MSM does not compile as C++20, docs/platform-notes.md); this header is plain C++ for both.
 #pragma once
 
 #include <memory>
