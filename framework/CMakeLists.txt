@@ -1,3 +1,5 @@
+add_subdirectory(text)
+
 configure_file(include/agarre/config.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/agarre/config.hpp @ONLY)
 
 add_library(agarre_framework SHARED
@@ -26,7 +28,7 @@ target_include_directories(agarre_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(agarre_framework PUBLIC cxx_std_20)
-# Boost.DLL on std::filesystem: no boost_filesystem link dependency (PLATFORM_NOTES).
+# Boost.DLL on std::filesystem: no boost_filesystem link dependency (docs/platform-notes.md).
 # The plugin folder relative to the executable's folder (a relative path: on the whole target).
 target_compile_definitions(agarre_framework PRIVATE BOOST_DLL_USE_STD_FS
   AGARRE_PLUGIN_DIR_FROM_BIN="../${CMAKE_INSTALL_LIBDIR}/agarre/plugins")
@@ -36,7 +38,7 @@ agarre_path_definitions(agarre_framework SOURCES src/host/plugin_host.cpp
   DEFINITIONS AGARRE_INSTALL_PLUGIN_DIR_ABS="${CMAKE_INSTALL_FULL_LIBDIR}/agarre/plugins")
 target_link_libraries(agarre_framework
   PUBLIC Boost::headers opencv_core Threads::Threads
-  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json spdlog::spdlog ${CMAKE_DL_LIBS})
+  PRIVATE agarre::text tinyxml2::tinyxml2 nlohmann_json::nlohmann_json spdlog::spdlog ${CMAKE_DL_LIBS})
 agarre_set_warnings(agarre_framework)
 
 add_executable(agarre
@@ -44,7 +46,7 @@ add_executable(agarre
   cli/commands.cpp
 )
 target_compile_definitions(agarre PRIVATE BOOST_DLL_USE_STD_FS)
-target_link_libraries(agarre PRIVATE agarre::framework CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
+target_link_libraries(agarre PRIVATE agarre::framework agarre::text CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)
 agarre_set_warnings(agarre)
 set_target_properties(agarre PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 

@@ -8,8 +8,8 @@ agarre_add_algorithm_library(agarre_campaign_core ALIAS campaign_core
   src/results.cpp
   src/runner.cpp
   src/mission_record.cpp
-  src/text_file.cpp
-  PUBLIC nlohmann_json::nlohmann_json)
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE agarre::text)
 
 # The campaign's figure, on the mission report's charts (OpenCV).
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
@@ -21,9 +21,9 @@ agarre_add_algorithm_library(agarre_campaign_figure ALIAS campaign_figure
 agarre_add_algorithm_library(agarre_campaign_objects ALIAS campaign_objects
   SOURCES src/silhouette_objects.cpp
   PUBLIC agarre::sim_geometry
-  PRIVATE agarre::campaign_core agarre::mission_report)
+  PRIVATE agarre::campaign_core agarre::text)
 
 add_executable(agarre-campaign main.cpp)
-target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core agarre::campaign_figure agarre::campaign_objects
+target_link_libraries(agarre-campaign PRIVATE agarre::campaign_core agarre::campaign_figure agarre::campaign_objects agarre::text
   opencv_imgcodecs CLI11::CLI11)
 agarre_set_warnings(agarre-campaign)

@@ -24,9 +24,10 @@
 #include "agarre/campaign/runner.hpp"
 #include "agarre/campaign/scene_writer.hpp"
 #include "agarre/campaign/silhouette_objects.hpp"
-#include "agarre/campaign/text_file.hpp"
+#include "agarre/text/atomic_write.hpp"
 
 namespace fs = std::filesystem;
+namespace text = agarre::text;
 using namespace agarre::campaign;
 
 namespace {
@@ -203,9 +204,10 @@ int main(int argc, char** argv) {
     files.push_back(f);
     if (o.collect) continue;
     fs::create_directories(f.dir);
-    if (!write_text_file(f.scene, scene_xml(m, spec.perturbations, setup)) ||
-        (spec.perturbations.calibration && !write_text_file(f.calibration, rough_calibration_xml(m)))) {
-      std::cerr << "agarre-campaign: cannot write in " << f.dir << "\n";
+    text::FileWrite written = text::write_file_atomically(f.scene, scene_xml(m, spec.perturbations, setup));
+    if (written.ok && spec.perturbations.calibration) written = text::write_file_atomically(f.calibration, rough_calibration_xml(m));
+    if (!written.ok) {
+      std::cerr << "agarre-campaign: " << written.error << "\n";
       return 1;
     }
     Job job;
@@ -279,10 +281,14 @@ int main(int argc, char** argv) {
   fs::create_directories(out);
   const std::string stem = shard->count > 1 && !o.collect ? "results_shard" + std::to_string(shard->index) + "of" + std::to_string(shard->count) : "results";
   const std::string markdown = summary_markdown(summary, spec.methods);
-  if (!write_text_file(out / (stem + ".csv"), results_csv(results)) || !write_text_file(out / (stem + ".json"), results_json(results, summary).dump(2)) ||
-      !write_text_file(out / (stem == "results" ? "summary.md" : stem + "_summary.md"), markdown)) {
-    std::cerr << "agarre-campaign: cannot write the results in " << out << "\n";
-    return 1;
+  const std::pair<fs::path, std::string> reports[] = {{out / (stem + ".csv"), results_csv(results)},
+                                                       {out / (stem + ".json"), results_json(results, summary).dump(2)},
+                                                       {out / (stem == "results" ? "summary.md" : stem + "_summary.md"), markdown}};
+  for (const auto& [file, content] : reports) {
+    if (const text::FileWrite written = text::write_file_atomically(file, content); !written.ok) {
+      std::cerr << "agarre-campaign: " << written.error << "\n";
+      return 1;
+    }
   }
   const fs::path figure = out / (stem + ".png");
   const std::string title = "Grasp campaign: " + std::to_string(results.size()) + " missions (" + o.robot + ", perturbations " + o.perturb + ")";

@@ -7,6 +7,6 @@ agarre_add_algorithm_library(agarre_fault_campaign_core ALIAS fault_campaign_cor
   PRIVATE agarre::mission_report tinyxml2::tinyxml2)
 
 add_executable(agarre-fault-campaign main.cpp)
-target_link_libraries(agarre-fault-campaign PRIVATE agarre::fault_campaign_core agarre::campaign_core CLI11::CLI11)
+target_link_libraries(agarre-fault-campaign PRIVATE agarre::fault_campaign_core agarre::campaign_core agarre::text CLI11::CLI11)
 add_dependencies(agarre-fault-campaign agarre agarre_test)
 agarre_set_warnings(agarre-fault-campaign)

@@ -14,9 +14,9 @@
 #include <nlohmann/json.hpp>
 
 #include "agarre/campaign/runner.hpp"
-#include "agarre/campaign/text_file.hpp"
 #include "agarre/faults/fault_plan.hpp"
 #include "agarre/faults/fault_verdict.hpp"
+#include "agarre/text/atomic_write.hpp"
 
 namespace fs = std::filesystem;
 using namespace agarre;
@@ -95,7 +95,10 @@ int main(int argc, char** argv) {
   if (!collect) {
     fs::create_directories(reference);
     faults::FaultCase none{{"none", faults::mission_points().front().output, faults::Carries::other}, "drop", {"never", 1e9}};
-    campaign::write_text_file(reference / "task.xml", faults::fault_task(task, none).xml);
+    if (const text::FileWrite written = text::write_file_atomically(reference / "task.xml", faults::fault_task(task, none).xml); !written.ok) {
+      std::cerr << "agarre-fault-campaign: " << written.error << "\n";
+      return 1;
+    }
     std::printf("a clean run for the mission's timeline...\n");
     std::fflush(stdout);
     campaign::run_jobs({{{agarre.string(), "run", (reference / "task.xml").string(), "-q", "--out", reference.string()},
@@ -121,8 +124,8 @@ int main(int argc, char** argv) {
       std::cerr << "agarre-fault-campaign: " << text.error << "\n";
       return 2;
     }
-    if (!campaign::write_text_file(dir / "task.xml", text.xml)) {
-      std::cerr << "agarre-fault-campaign: cannot write " << (dir / "task.xml") << "\n";
+    if (const text::FileWrite written = text::write_file_atomically(dir / "task.xml", text.xml); !written.ok) {
+      std::cerr << "agarre-fault-campaign: " << written.error << "\n";
       return 1;
     }
     list.push_back({{agarre.string(), "run", (dir / "task.xml").string(), "-q", "--out", dir.string()}, (dir / "log.txt").string(), timeout_s});
@@ -152,8 +155,12 @@ int main(int argc, char** argv) {
                  {"held_at_end", v.series.held_at_end}});
   }
   const std::string table = markdown_table(cases, verdicts);
-  campaign::write_text_file(fs::path(out) / "faults.md", table);
-  campaign::write_text_file(fs::path(out) / "faults.json", j.dump(2) + "\n");
+  for (const auto& [file, content] : {std::pair{fs::path(out) / "faults.md", table}, std::pair{fs::path(out) / "faults.json", j.dump(2) + "\n"}}) {
+    if (const text::FileWrite written = text::write_file_atomically(file, content); !written.ok) {
+      std::cerr << "agarre-fault-campaign: " << written.error << "\n";
+      return 1;
+    }
+  }
   std::printf("%zu of %zu runs ended safe; the table: %s\n", safe, cases.size(), (fs::path(out) / "faults.md").c_str());
   return safe == cases.size() ? 0 : 1;
 }

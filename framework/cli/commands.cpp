@@ -9,7 +9,6 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -20,6 +19,7 @@
 #include "agarre/host/hot_swap.hpp"
 #include "agarre/host/reference.hpp"
 #include "agarre/host/xml_loader.hpp"
+#include "agarre/text/atomic_write.hpp"
 #include "run_output.hpp"
 
 namespace agarre::cli {
@@ -70,27 +70,15 @@ bool parse_sets(const std::vector<std::string>& sets, std::vector<ParamOverride>
   return true;
 }
 
-int write_out(const std::string& file, const std::string& text) {
+int write_out(const std::string& file, const std::string& content) {
   if (file.empty()) {
-    std::cout << text;
+    std::cout << content;
     return exit_ok;
   }
-  // A temporary name, then a rename: the file is whole or absent, even if the process is killed
-  // or the disk fills while it writes.
-  const std::string partial = file + ".partial";
-  {
-    std::ofstream o(partial);
-    if (!o || !(o << text) || !o.flush()) {
-      std::cerr << "cannot write '" << file << "' (through '" << partial << "': the disk is full, or the folder is not writable)\n";
-      std::error_code ec;
-      std::filesystem::remove(partial, ec);
-      return exit_run_failed;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, file, ec);
-  if (ec) {
-    std::cerr << "cannot write '" << file << "': " << ec.message() << "\n";
+  // Whole or absent, even if the process is killed or the disk fills while it writes.
+  const text::FileWrite written = text::write_file_atomically(file, content);
+  if (!written.ok) {
+    std::cerr << written.error << "\n";
     return exit_run_failed;
   }
   return exit_ok;

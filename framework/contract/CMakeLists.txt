@@ -6,7 +6,7 @@ add_library(agarre_contract_kit STATIC
   src/register.cpp
 )
 target_include_directories(agarre_contract_kit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(agarre_contract_kit PUBLIC agarre::framework Catch2::Catch2)
+target_link_libraries(agarre_contract_kit PUBLIC agarre::framework Catch2::Catch2 PRIVATE agarre::text)
 agarre_set_warnings(agarre_contract_kit)
 
 add_executable(agarre_contract src/main.cpp)

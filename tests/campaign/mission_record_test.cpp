@@ -43,7 +43,7 @@ TEST_CASE("a mission killed on the timeout stays a timeout, with its wall time a
   killed.wall_s = 300.4;
   killed.exit_code = -1;
   REQUIRE(write_job_outcome(s.dir / "thesis_job.json", killed));
-  CHECK_FALSE(fs::exists(s.dir / "thesis_job.json.tmp"));
+  CHECK_FALSE(fs::exists(s.dir / "thesis_job.json.partial"));
 
   const std::optional<JobOutcome> read = read_job_outcome(s.dir / "thesis_job.json");
   REQUIRE(read);

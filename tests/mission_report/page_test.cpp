@@ -49,8 +49,6 @@ Command run_tool(const std::string& args) {
 
 }  // namespace
 
-TEST_CASE("html_escape escapes markup") { CHECK(html_escape("a<b & \"c\">") == "a&lt;b &amp; &quot;c&quot;&gt;"); }
-
 TEST_CASE("the writer makes the figures and a page that references every one of them") {
   const std::string dir = test::synthetic_run_folder("complete");
   // A small video: its frames are the key frames.

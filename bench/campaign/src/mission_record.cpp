@@ -3,6 +3,8 @@
 
 #include <fstream>
 
+#include "agarre/text/atomic_write.hpp"
+
 namespace agarre::campaign {
 
 nlohmann::json job_outcome_json(const JobOutcome& outcome) {
@@ -19,16 +21,7 @@ JobOutcome job_outcome_from_json(const nlohmann::json& record) {
 }
 
 bool write_job_outcome(const std::filesystem::path& file, const JobOutcome& outcome) {
-  std::filesystem::path temporary = file;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary);
-    out << job_outcome_json(outcome).dump(2) << "\n";
-    if (!out.flush()) return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, file, ec);
-  return !ec;
+  return text::write_file_atomically(file, job_outcome_json(outcome).dump(2) + "\n").ok;
 }
 
 std::optional<JobOutcome> read_job_outcome(const std::filesystem::path& file) {

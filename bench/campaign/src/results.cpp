@@ -7,14 +7,12 @@
 #include <cstdio>
 #include <set>
 
+#include "agarre/text/fixed.hpp"
+
 namespace agarre::campaign {
 namespace {
 
-std::string fixed(double x, int digits) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", digits, x);
-  return text;
-}
+using text::fixed;
 
 std::string percent(double x) { return fixed(100.0 * x, 0) + " %"; }
 

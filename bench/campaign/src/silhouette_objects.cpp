@@ -8,9 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "agarre/campaign/text_file.hpp"
-#include "agarre/mission/report_page.hpp"
 #include "agarre/sim/object_file.hpp"
+#include "agarre/text/atomic_write.hpp"
+#include "agarre/text/markup_escape.hpp"
 
 namespace agarre::campaign {
 
@@ -38,10 +38,10 @@ std::string object_xml(const std::string& name, const fs::path& image, const Sil
   // No file name in the comment: a "--" in it would end the comment early.
   x << "<!-- Written by agarre-campaign from a silhouette image (docs/campaign.md, \"Any silhouette as an "
        "object\"). -->\n"
-    << "<object name=\"" << name << "\" description=\"the silhouette " << mission::html_escape(image.filename().string())
+    << "<object name=\"" << name << "\" description=\"the silhouette " << text::escape_markup(image.filename().string())
     << "\" thickness_m=\"" << rule.thickness_m << "\" density_kg_m3=\"" << rule.density_kg_m3 << "\" friction=\""
     << rule.friction << "\">\n"
-    << "  <silhouette file=\"" << mission::html_escape(image.string()) << "\" width_m=\"" << rule.longest_side_m
+    << "  <silhouette file=\"" << text::escape_markup(image.string()) << "\" width_m=\"" << rule.longest_side_m
     << "\" simplify_px=\"" << rule.simplify_px << "\"/>\n"
     << "</object>\n";
   return x.str();
@@ -52,7 +52,8 @@ std::string object_xml(const std::string& name, const fs::path& image, const Sil
 std::optional<double> write_and_check(const fs::path& file, const std::string& name, const fs::path& image,
                                       SilhouetteRule rule, std::string& why) {
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (!write_text_file(file, object_xml(name, image, rule))) throw std::runtime_error("cannot write " + file.string());
+    if (const text::FileWrite written = text::write_file_atomically(file, object_xml(name, image, rule)); !written.ok)
+      throw std::runtime_error(written.error);
     const sim::ObjectLoad load = sim::load_object_file(file);
     if (!load.model) {
       why = load.errors.empty() ? "it does not load" : load.errors.front();

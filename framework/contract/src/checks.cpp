@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "agarre/host/xml_loader.hpp"
+#include "agarre/text/markup_escape.hpp"
 
 // A check that counts when it passes and says what is wrong, in words, when it fails.
 #define CONTRACT_CHECK(ok, why) \
@@ -66,29 +67,6 @@ std::string format_real(double v) {
   return os.str();
 }
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 // A one-component task as a user would write it, with the <param> elements from line 3 on.
 struct ParamTask {
   std::string file;
@@ -98,9 +76,9 @@ struct ParamTask {
 ParamTask param_task(const std::string& type, const std::vector<std::pair<std::string, std::string>>& params) {
   ParamTask t;
   t.file = "contract-" + type + ".xml";
-  t.xml = "<task name=\"contract\">\n  <component id=\"under_test\" type=\"" + xml_escape(type) + "\">\n";
+  t.xml = "<task name=\"contract\">\n  <component id=\"under_test\" type=\"" + text::escape_markup(type) + "\">\n";
   for (const auto& [name, value] : params)
-    t.xml += "    <param name=\"" + xml_escape(name) + "\" value=\"" + xml_escape(value) + "\"/>\n";
+    t.xml += "    <param name=\"" + text::escape_markup(name) + "\" value=\"" + text::escape_markup(value) + "\"/>\n";
   t.xml += "  </component>\n</task>\n";
   return t;
 }

@@ -2,6 +2,7 @@
 
 #include "agarre/host/sequencer.hpp"
 #include "agarre/host/sequencing.hpp"
+#include "agarre/text/markup_escape.hpp"
 
 #include <algorithm>
 #include <map>
@@ -11,20 +12,6 @@
 namespace agarre {
 
 namespace {
-
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string param_line(const ParamSpec& p) {
   std::string out = p.name + " : " + std::string(to_string(p.type)) + " = " + format_value(p.default_value);
@@ -177,8 +164,8 @@ std::string task_schema_xsd(const PluginHost& host) {
         <xs:restriction base="xs:string">
 )";
   for (const auto* t : host.types())
-    os << "          <xs:enumeration value=\"" << xml_escape(t->type_name) << "\"><xs:annotation><xs:documentation>"
-       << xml_escape(t->summary) << "</xs:documentation></xs:annotation></xs:enumeration>\n";
+    os << "          <xs:enumeration value=\"" << text::escape_markup(t->type_name) << "\"><xs:annotation><xs:documentation>"
+       << text::escape_markup(t->summary) << "</xs:documentation></xs:annotation></xs:enumeration>\n";
   os << R"(        </xs:restriction>
       </xs:simpleType>
     </xs:union>
@@ -188,7 +175,7 @@ std::string task_schema_xsd(const PluginHost& host) {
       <xs:simpleType>
         <xs:restriction base="xs:string">
 )";
-  for (const auto& p : params) os << "          <xs:enumeration value=\"" << xml_escape(p) << "\"/>\n";
+  for (const auto& p : params) os << "          <xs:enumeration value=\"" << text::escape_markup(p) << "\"/>\n";
   os << R"(        </xs:restriction>
       </xs:simpleType>
     </xs:union>

@@ -39,11 +39,13 @@
 #include "agarre/failure_log.hpp"
 #include "agarre/grasp/port_types.hpp"
 #include "agarre/plugin.hpp"
+#include "agarre/text/fixed.hpp"
 #include "agarre/vision/port_types.hpp"
-#include "text_format.hpp"
 
 namespace agarre::control {
 namespace {
+
+using text::fixed;
 
 // The status word before the first ':' (the grasp tracker writes "<word>: <sentence>").
 std::string_view status_word(std::string_view line) {

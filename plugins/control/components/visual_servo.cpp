@@ -42,10 +42,12 @@
 #include "agarre/failure_log.hpp"
 #include "agarre/grasp/port_types.hpp"
 #include "agarre/plugin.hpp"
-#include "text_format.hpp"
+#include "agarre/text/fixed.hpp"
 
 namespace agarre::control {
 namespace {
+
+using text::fixed;
 
 constexpr double kDefaultPeriodS = 0.04;  // until the task's period is known (period_s = 0)
 

@@ -34,22 +34,19 @@
 #include "agarre/control/calibration_choice.hpp"
 #include "agarre/mission/descent.hpp"
 #include "agarre/mission/grasp_plan.hpp"
+#include "agarre/text/fixed.hpp"
 #include "mission_component.hpp"
 
 namespace agarre::mission {
 namespace {
+
+using text::fixed;
 
 enum class Phase { open, above, descend, back_off, realign, close, done, failed };
 
 // A finger that touches the object this close above the grasp height is down: the close starts
 // (a finger against the object's side, not on its top).
 constexpr double kDown_m = 0.0015;
-
-std::string fixed(double x, int decimals) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.*f", decimals, x);
-  return text;
-}
 
 // The tool at `offset` (in its own X_e, Y_e) from `pose`.
 Eigen::Isometry3d shifted(const Eigen::Isometry3d& pose, const Eigen::Vector2d& offset_e_m) {

@@ -6,7 +6,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 agarre_add_algorithm_library(agarre_mission_report ALIAS mission_report
   SOURCES src/series_table.cpp src/run_report.cpp src/plot.cpp src/mission_figures.cpp src/report_page.cpp src/report_writer.cpp
   PUBLIC opencv_core
-  PRIVATE opencv_imgproc opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
+  PRIVATE agarre::text opencv_imgproc opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 
 add_executable(agarre-mission-report tool/agarre_mission_report.cpp)
 target_link_libraries(agarre-mission-report PRIVATE agarre::mission_report CLI11::CLI11)

@@ -26,7 +26,7 @@ agarre_add_algorithm_library(agarre_vision_camera ALIAS vision_camera
   src/xml_errors.cpp
   src/yaml_syntax.cpp
   PUBLIC Eigen3::Eigen
-  PRIVATE opencv_core tinyxml2::tinyxml2 PkgConfig::LIBYAML)
+  PRIVATE agarre::text opencv_core tinyxml2::tinyxml2 PkgConfig::LIBYAML)
 
 # The calibration of the simulated stereo head, for tasks and the simulator.
 set(AGARRE_SIM_STEREO_HEAD_CALIBRATION ${CMAKE_CURRENT_SOURCE_DIR}/data/sim_stereo_head.xml

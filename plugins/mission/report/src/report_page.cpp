@@ -5,14 +5,14 @@
 #include <cstdio>
 #include <sstream>
 
+#include "agarre/text/fixed.hpp"
+#include "agarre/text/markup_escape.hpp"
+
 namespace agarre::mission {
 namespace {
 
-std::string fixed(double v, int decimals) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
-  return buffer;
-}
+using text::escape_markup;
+using text::fixed;
 
 // The row nearest after `time_s` where both coordinates of every point are present, or -1.
 long row_at(const MissionSeries& s, double time_s) {
@@ -91,38 +91,24 @@ std::vector<std::pair<std::string, std::string>> grasp_summary(const SeriesTable
   return rows;
 }
 
-std::string html_escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string index_html(const PageContent& page) {
   const RunReport& r = page.report;
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>agarre mission: " << html_escape(r.task)
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>agarre mission: " << escape_markup(r.task)
     << "</title>\n<style>\nbody{font-family:sans-serif;margin:2em auto;max-width:1150px;color:#222}\n"
        "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;vertical-align:top}\n"
        "th{background:#f2f2f2}.ok{color:#1a7f1a}.bad{color:#b01c1c}.unknown{color:#8a6d00}\n"
        "figure{margin:1.5em 0}img{max-width:100%;border:1px solid #ddd}figcaption{color:#555;font-size:0.9em}\n"
        "code{background:#f4f4f4;padding:0 3px}\n</style></head><body>\n";
-  h << "<h1>Grasp mission <code>" << html_escape(r.task) << "</code></h1>\n";
-  h << "<p class=\"" << outcome_class(r.outcome) << "\"><b>Outcome: " << html_escape(r.outcome) << "</b>"
-    << (r.reason.empty() ? "" : " — " + html_escape(r.reason)) << "</p>\n";
-  h << "<p>Task file <code>" << html_escape(r.task_file) << "</code>; " << r.cycles << " cycles, task time " << fixed(r.task_time_s, 2)
-    << " s, wall " << fixed(r.wall_time_s, 2) << " s" << (r.stop_reason.empty() ? "" : "; stopped: " + html_escape(r.stop_reason))
-    << ".<br>Files: <a href=\"" << html_escape(page.report_file) << "\">" << html_escape(page.report_file) << "</a> (run report), <a href=\""
-    << html_escape(page.series_file) << "\">" << html_escape(page.series_file) << "</a> (" << page.series_rows << " rows)";
+  h << "<h1>Grasp mission <code>" << escape_markup(r.task) << "</code></h1>\n";
+  h << "<p class=\"" << outcome_class(r.outcome) << "\"><b>Outcome: " << escape_markup(r.outcome) << "</b>"
+    << (r.reason.empty() ? "" : " — " + escape_markup(r.reason)) << "</p>\n";
+  h << "<p>Task file <code>" << escape_markup(r.task_file) << "</code>; " << r.cycles << " cycles, task time " << fixed(r.task_time_s, 2)
+    << " s, wall " << fixed(r.wall_time_s, 2) << " s" << (r.stop_reason.empty() ? "" : "; stopped: " + escape_markup(r.stop_reason))
+    << ".<br>Files: <a href=\"" << escape_markup(page.report_file) << "\">" << escape_markup(page.report_file) << "</a> (run report), <a href=\""
+    << escape_markup(page.series_file) << "\">" << escape_markup(page.series_file) << "</a> (" << page.series_rows << " rows)";
   if (!page.video_file.empty())
-    h << ", <a href=\"" << html_escape(page.video_file) << "\">" << html_escape(page.video_file) << "</a> (annotated stereo video)";
+    h << ", <a href=\"" << escape_markup(page.video_file) << "\">" << escape_markup(page.video_file) << "</a> (annotated stereo video)";
   h << ".</p>\n";
 
   h << "<h2>States</h2>\n";
@@ -133,12 +119,12 @@ std::string index_html(const PageContent& page) {
          "<th>from</th><th>to</th><th>detail</th></tr>\n";
     for (std::size_t k = 0; k < r.history.size(); ++k) {
       const auto& v = r.history[k];
-      h << "<tr><td>" << k + 1 << "</td><td>" << html_escape(v.state) << "</td><td>" << fixed(v.entered_time_s, 2) << "</td>";
+      h << "<tr><td>" << k + 1 << "</td><td>" << escape_markup(v.state) << "</td><td>" << fixed(v.entered_time_s, 2) << "</td>";
       if (v.left) {
         const std::string how = v.signal.empty() || v.signal == v.event ? v.event : v.event + " (signal '" + v.signal + "')";
         h << "<td>" << fixed(v.left_time_s, 2) << "</td><td>" << fixed(v.left_time_s - v.entered_time_s, 2) << "</td><td>"
-          << html_escape(how) << "</td><td>" << html_escape(v.component) << "</td><td>" << html_escape(v.to) << "</td><td>"
-          << html_escape(v.detail) << "</td>";
+          << escape_markup(how) << "</td><td>" << escape_markup(v.component) << "</td><td>" << escape_markup(v.to) << "</td><td>"
+          << escape_markup(v.detail) << "</td>";
       } else {
         h << "<td colspan=\"6\">final state</td>";
       }
@@ -149,7 +135,7 @@ std::string index_html(const PageContent& page) {
   if (!r.failures.empty()) {
     h << "<h3>Component failures</h3>\n<table><tr><th>component</th><th>cycle</th><th>what</th></tr>\n";
     for (const auto& f : r.failures)
-      h << "<tr><td>" << html_escape(f.component) << "</td><td>" << f.cycle << "</td><td>" << html_escape(f.what) << "</td></tr>\n";
+      h << "<tr><td>" << escape_markup(f.component) << "</td><td>" << f.cycle << "</td><td>" << escape_markup(f.what) << "</td></tr>\n";
     h << "</table>\n";
   }
 
@@ -159,23 +145,23 @@ std::string index_html(const PageContent& page) {
   } else {
     h << "<table>\n";
     for (const auto& [what, value] : page.grasp)
-      h << "<tr><th>" << html_escape(what) << "</th><td>" << html_escape(value) << "</td></tr>\n";
+      h << "<tr><th>" << escape_markup(what) << "</th><td>" << escape_markup(value) << "</td></tr>\n";
     h << "</table>\n";
   }
 
   h << "<h2>Figures</h2>\n";
   for (const auto& f : page.figures)
-    h << "<figure><a href=\"" << html_escape(f.file) << "\"><img src=\"" << html_escape(f.file) << "\" alt=\"" << html_escape(f.caption)
-      << "\"></a><figcaption>" << html_escape(f.caption) << "</figcaption></figure>\n";
+    h << "<figure><a href=\"" << escape_markup(f.file) << "\"><img src=\"" << escape_markup(f.file) << "\" alt=\"" << escape_markup(f.caption)
+      << "\"></a><figcaption>" << escape_markup(f.caption) << "</figcaption></figure>\n";
 
   h << "<h2>Signals</h2>\n<table><tr><th>time (s)</th><th>cycle</th><th>component</th><th>signal</th><th>detail</th></tr>\n";
   for (const auto& s : r.signals)
-    h << "<tr><td>" << fixed(s.time_s, 2) << "</td><td>" << s.cycle << "</td><td>" << html_escape(s.component) << "</td><td>"
-      << html_escape(s.name) << "</td><td>" << html_escape(s.detail) << "</td></tr>\n";
+    h << "<tr><td>" << fixed(s.time_s, 2) << "</td><td>" << s.cycle << "</td><td>" << escape_markup(s.component) << "</td><td>"
+      << escape_markup(s.name) << "</td><td>" << escape_markup(s.detail) << "</td></tr>\n";
   h << "</table>\n";
   if (!page.notes.empty()) {
     h << "<h2>Notes</h2>\n<ul>\n";
-    for (const auto& n : page.notes) h << "<li>" << html_escape(n) << "</li>\n";
+    for (const auto& n : page.notes) h << "<li>" << escape_markup(n) << "</li>\n";
     h << "</ul>\n";
   }
   h << "<p style=\"color:#888;font-size:0.8em\">Written by agarre-mission-report.</p>\n</body></html>\n";

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <span>
 
+#include "agarre/text/markup_escape.hpp"
 #include "calibration_checks.hpp"
 #include "diagnostic_sink.hpp"
 #include "number_format.hpp"
@@ -359,29 +360,6 @@ void append_attribute(std::string& out, const char* name, double value) {
   out += "=\"" + format_number(value) + "\"";
 }
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 void append_camera(std::string& out, const char* side, const CameraIntrinsics& c,
                    const std::optional<CameraConfiguration>& config) {
   out += std::string("  <camera name=\"") + side + "\">\n    <intrinsics";
@@ -429,7 +407,7 @@ std::string format_stereo_calibration_xml(const StereoCalibration& calibration) 
   out += "<stereo_head version=\"";
   out += kFormatVersion;
   out += '"';
-  if (!calibration.name.empty()) out += " name=\"" + escaped(calibration.name) + "\"";
+  if (!calibration.name.empty()) out += " name=\"" + text::escape_markup(calibration.name) + "\"";
   append_attribute(out, "baseline_m", calibration.head.baseline_m);
   out += ">\n";
   append_camera(out, "left", calibration.head.left, calibration.left_configuration);

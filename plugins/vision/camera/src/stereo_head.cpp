@@ -5,19 +5,16 @@
 #include <cstdio>
 #include <numbers>
 
+#include "agarre/text/fixed.hpp"
 #include "number_format.hpp"
 
 namespace agarre::vision {
 namespace {
 
+using text::fixed;
+
 std::string size_text(const CameraIntrinsics& c) {
   return std::to_string(c.width_px) + "x" + std::to_string(c.height_px);
-}
-
-std::string fixed(double value, int decimals) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
-  return buffer;
 }
 
 double relative_difference(double a, double b) { return std::abs(a - b) / std::max(std::abs(a), std::abs(b)); }

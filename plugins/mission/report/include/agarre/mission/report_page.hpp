@@ -33,7 +33,6 @@ struct PageContent {
 std::vector<std::pair<std::string, std::string>> grasp_summary(const SeriesTable& table, const MissionSeries& series,
                                                                const RunReport& report);
 
-std::string html_escape(std::string_view text);
 std::string index_html(const PageContent& page);
 
 }  // namespace agarre::mission
