@@ -1,26 +1,18 @@
 // write_file_atomically: the file is the new text or the old one, and no partial file is left.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "agarre/text/atomic_write.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using agarre::text::partial_path;
 using agarre::text::write_file_atomically;
 
 namespace {
-
-fs::path fresh_folder(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("agarre_text_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string contents(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -32,7 +24,7 @@ std::string contents(const fs::path& file) {
 }  // namespace
 
 TEST_CASE("a new file is written whole, and an old one replaced") {
-  const fs::path dir = fresh_folder("write");
+  const fs::path dir = agarre::test::scratch_dir("text_write");
   const fs::path file = dir / "report.json";
   REQUIRE(write_file_atomically(file, "{}\n").ok);
   CHECK(contents(file) == "{}\n");
@@ -42,7 +34,6 @@ TEST_CASE("a new file is written whole, and an old one replaced") {
   CHECK(written.error.empty());
   CHECK(contents(file) == longer);
   CHECK_FALSE(fs::exists(partial_path(file)));
-  fs::remove_all(dir);
 }
 
 TEST_CASE("the temporary file is in the same folder, so the rename stays on one file system") {
@@ -51,7 +42,7 @@ TEST_CASE("the temporary file is in the same folder, so the rename stays on one 
 }
 
 TEST_CASE("a file that cannot be written leaves the old one and says why") {
-  const fs::path dir = fresh_folder("fail");
+  const fs::path dir = agarre::test::scratch_dir("text_fail");
   const auto missing = write_file_atomically(dir / "no_such_folder" / "x.txt", "text");
   CHECK_FALSE(missing.ok);
   CHECK(missing.error.find("no_such_folder/x.txt") != std::string::npos);
@@ -64,5 +55,4 @@ TEST_CASE("a file that cannot be written leaves the old one and says why") {
   CHECK(refused.error.find("taken") != std::string::npos);
   CHECK(fs::is_directory(occupied / "inside"));
   CHECK_FALSE(fs::exists(partial_path(occupied)));
-  fs::remove_all(dir);
 }
