@@ -32,6 +32,13 @@ using namespace agarre::campaign;
 
 namespace {
 
+// Replaces `file` with `content` (whole or not at all); says why not on stderr.
+bool write_whole(const fs::path& file, const std::string& content) {
+  const text::FileWrite written = text::write_file_atomically(file, content);
+  if (!written.ok) std::cerr << "agarre-campaign: " << written.error << "\n";
+  return written.ok;
+}
+
 struct Options {
   std::string repo = ".";
   std::string objects = "all";
@@ -204,12 +211,9 @@ int main(int argc, char** argv) {
     files.push_back(f);
     if (o.collect) continue;
     fs::create_directories(f.dir);
-    text::FileWrite written = text::write_file_atomically(f.scene, scene_xml(m, spec.perturbations, setup));
-    if (written.ok && spec.perturbations.calibration) written = text::write_file_atomically(f.calibration, rough_calibration_xml(m));
-    if (!written.ok) {
-      std::cerr << "agarre-campaign: " << written.error << "\n";
+    if (!write_whole(f.scene, scene_xml(m, spec.perturbations, setup)) ||
+        (spec.perturbations.calibration && !write_whole(f.calibration, rough_calibration_xml(m))))
       return 1;
-    }
     Job job;
     job.argv.push_back(agarre.string());
     for (const std::string& p : o.plugin_paths) {
@@ -281,15 +285,9 @@ int main(int argc, char** argv) {
   fs::create_directories(out);
   const std::string stem = shard->count > 1 && !o.collect ? "results_shard" + std::to_string(shard->index) + "of" + std::to_string(shard->count) : "results";
   const std::string markdown = summary_markdown(summary, spec.methods);
-  const std::pair<fs::path, std::string> reports[] = {{out / (stem + ".csv"), results_csv(results)},
-                                                       {out / (stem + ".json"), results_json(results, summary).dump(2)},
-                                                       {out / (stem == "results" ? "summary.md" : stem + "_summary.md"), markdown}};
-  for (const auto& [file, content] : reports) {
-    if (const text::FileWrite written = text::write_file_atomically(file, content); !written.ok) {
-      std::cerr << "agarre-campaign: " << written.error << "\n";
-      return 1;
-    }
-  }
+  if (!write_whole(out / (stem + ".csv"), results_csv(results)) || !write_whole(out / (stem + ".json"), results_json(results, summary).dump(2)) ||
+      !write_whole(out / (stem == "results" ? "summary.md" : stem + "_summary.md"), markdown))
+    return 1;
   const fs::path figure = out / (stem + ".png");
   const std::string title = "Grasp campaign: " + std::to_string(results.size()) + " missions (" + o.robot + ", perturbations " + o.perturb + ")";
   if (!cv::imwrite(figure.string(), campaign_figure(title, summary, results, spec.methods))) {

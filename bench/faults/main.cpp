@@ -23,6 +23,13 @@ using namespace agarre;
 
 namespace {
 
+// Replaces `file` with `content` (whole or not at all); says why not on stderr.
+bool write_whole(const fs::path& file, const std::string& content) {
+  const text::FileWrite written = text::write_file_atomically(file, content);
+  if (!written.ok) std::cerr << "agarre-fault-campaign: " << written.error << "\n";
+  return written.ok;
+}
+
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream s(text);
@@ -95,10 +102,7 @@ int main(int argc, char** argv) {
   if (!collect) {
     fs::create_directories(reference);
     faults::FaultCase none{{"none", faults::mission_points().front().output, faults::Carries::other}, "drop", {"never", 1e9}};
-    if (const text::FileWrite written = text::write_file_atomically(reference / "task.xml", faults::fault_task(task, none).xml); !written.ok) {
-      std::cerr << "agarre-fault-campaign: " << written.error << "\n";
-      return 1;
-    }
+    if (!write_whole(reference / "task.xml", faults::fault_task(task, none).xml)) return 1;
     std::printf("a clean run for the mission's timeline...\n");
     std::fflush(stdout);
     campaign::run_jobs({{{agarre.string(), "run", (reference / "task.xml").string(), "-q", "--out", reference.string()},
@@ -124,10 +128,7 @@ int main(int argc, char** argv) {
       std::cerr << "agarre-fault-campaign: " << text.error << "\n";
       return 2;
     }
-    if (const text::FileWrite written = text::write_file_atomically(dir / "task.xml", text.xml); !written.ok) {
-      std::cerr << "agarre-fault-campaign: " << written.error << "\n";
-      return 1;
-    }
+    if (!write_whole(dir / "task.xml", text.xml)) return 1;
     list.push_back({{agarre.string(), "run", (dir / "task.xml").string(), "-q", "--out", dir.string()}, (dir / "log.txt").string(), timeout_s});
   }
   std::vector<int> exit_codes(cases.size(), -1);
@@ -155,12 +156,7 @@ int main(int argc, char** argv) {
                  {"held_at_end", v.series.held_at_end}});
   }
   const std::string table = markdown_table(cases, verdicts);
-  for (const auto& [file, content] : {std::pair{fs::path(out) / "faults.md", table}, std::pair{fs::path(out) / "faults.json", j.dump(2) + "\n"}}) {
-    if (const text::FileWrite written = text::write_file_atomically(file, content); !written.ok) {
-      std::cerr << "agarre-fault-campaign: " << written.error << "\n";
-      return 1;
-    }
-  }
+  if (!write_whole(fs::path(out) / "faults.md", table) || !write_whole(fs::path(out) / "faults.json", j.dump(2) + "\n")) return 1;
   std::printf("%zu of %zu runs ended safe; the table: %s\n", safe, cases.size(), (fs::path(out) / "faults.md").c_str());
   return safe == cases.size() ? 0 : 1;
 }
