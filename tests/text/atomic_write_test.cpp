@@ -3,7 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 
 #include "agarre/text/atomic_write.hpp"
 #include "test_support.hpp"
@@ -16,9 +16,7 @@ namespace {
 
 std::string contents(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 }  // namespace
