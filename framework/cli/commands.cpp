@@ -186,7 +186,8 @@ int validate_command(const CommonOptions& common, const std::string& task_file, 
   PluginHost host;
   add_paths(host, common);
   Diagnostics diags;
-  auto task = Task::from_file(task_file, host, overrides, diags);
+  // A behavior file is checked as a task of that one behavior, its inputs left open.
+  auto task = Task::from_definition(load_task_or_behavior_file(task_file, diags), host, overrides, diags);
   print(diags);
   if (!task) {
     std::cerr << task_file << ": " << diags.error_count() << " error(s); the task was not run\n";

@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
 
   std::string validate_file;
   std::vector<std::string> validate_sets;
-  auto* validate_cmd = app.add_subcommand("validate", "Check a task (and its composites) without running it");
-  validate_cmd->add_option("task", validate_file, "Task XML file")->required();
+  auto* validate_cmd = app.add_subcommand("validate", "Check a task (and its composites), or a behavior file, without running it");
+  validate_cmd->add_option("task", validate_file, "Task or behavior XML file")->required();
   validate_cmd->add_option("--set", validate_sets, "Override a parameter: component.param=value (repeatable)");
 
   bool verbose = false;

@@ -4,6 +4,7 @@ add_executable(agarre_unit_tests
   component_test.cpp
   executor_test.cpp
   composite_test.cpp
+  task_variants_test.cpp
   recording_test.cpp
   cli_test.cpp
   plugin_folder_test.cpp

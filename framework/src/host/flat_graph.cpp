@@ -48,7 +48,7 @@ class Flattener {
     scope->file = file;
     for (const auto& c : graph.components) {
       scope->nodes[c.id] = g_.nodes.size();
-      g_.nodes.push_back({prefix + c.id, c.type, c.params, c.where});
+      g_.nodes.push_back({prefix + c.id, c.type, c.params, c.where, c.type_where.file.empty() ? c.where : c.type_where});
     }
     for (const auto& ref : graph.composites) {
       if (!ref.def) {  // the loader reported why; connections to it are not errors again
@@ -318,6 +318,7 @@ FlatGraph flatten(const TaskDef& task, Diagnostics& diags) {
   f.resolve_parameters(*root);
   f.apply_composite_parameters();
   apply_splices(g, task, diags);
+  apply_parameter_sets(g, task.param_sets, diags);
   return g;
 }
 
@@ -331,35 +332,47 @@ std::variant<ParamOverride, std::string> parse_override(std::string_view text) {
   return ParamOverride{target, std::string(text.substr(eq + 1))};
 }
 
+namespace {
+
+// One "path.param=value", from --set or a <set param> line: on the node of that path, or on the
+// nodes an exported parameter of the composite of that path sets.
+void apply_parameter(FlatGraph& g, const std::string& path, const std::string& param, const std::string& value,
+                     const SourceLocation& where, Diagnostics& diags) {
+  if (const auto n = g.find_node(path); n < g.nodes.size()) {
+    g.nodes[n].params.push_back({param, value, where});
+    return;
+  }
+  auto fc = std::find_if(g.composites.begin(), g.composites.end(), [&](const FlatComposite& c) { return c.path == path; });
+  if (fc != g.composites.end()) {
+    auto it = fc->param_targets.find(param);
+    if (it == fc->param_targets.end()) {
+      std::vector<std::string> names;
+      for (const auto& p : fc->def->params) names.push_back(p.name);
+      auto hint = did_you_mean(param, names);
+      if (hint.empty()) hint = names.empty() ? "it has no parameters" : "parameters: " + join(names);
+      diags.error(where, "composite '" + path + "' has no parameter '" + param + "'", hint);
+      return;
+    }
+    for (const auto& [node, p] : it->second) g.nodes[node].params.push_back({p, value, where});
+    return;
+  }
+  std::vector<std::string> paths;
+  for (const auto& n : g.nodes) paths.push_back(n.path);
+  for (const auto& c : g.composites) paths.push_back(c.path);
+  diags.error(where, "no component or composite named '" + path + "'", did_you_mean(path, paths));
+}
+
+}  // namespace
+
 void apply_overrides(FlatGraph& g, const std::vector<ParamOverride>& overrides, Diagnostics& diags) {
   for (const auto& o : overrides) {
-    const SourceLocation where{"--set " + o.target + "=" + o.value, 0};
     const auto dot = o.target.rfind('.');
-    const std::string path = o.target.substr(0, dot);
-    const std::string param = o.target.substr(dot + 1);
-    if (const auto n = g.find_node(path); n < g.nodes.size()) {
-      g.nodes[n].params.push_back({param, o.value, where});
-      continue;
-    }
-    auto fc = std::find_if(g.composites.begin(), g.composites.end(), [&](const FlatComposite& c) { return c.path == path; });
-    if (fc != g.composites.end()) {
-      auto it = fc->param_targets.find(param);
-      if (it == fc->param_targets.end()) {
-        std::vector<std::string> names;
-        for (const auto& p : fc->def->params) names.push_back(p.name);
-        auto hint = did_you_mean(param, names);
-        if (hint.empty()) hint = names.empty() ? "it has no parameters" : "parameters: " + join(names);
-        diags.error(where, "composite '" + path + "' has no parameter '" + param + "'", hint);
-        continue;
-      }
-      for (const auto& [node, p] : it->second) g.nodes[node].params.push_back({p, o.value, where});
-      continue;
-    }
-    std::vector<std::string> paths;
-    for (const auto& n : g.nodes) paths.push_back(n.path);
-    for (const auto& c : g.composites) paths.push_back(c.path);
-    diags.error(where, "no component or composite named '" + path + "'", did_you_mean(path, paths));
+    apply_parameter(g, o.target.substr(0, dot), o.target.substr(dot + 1), o.value, {"--set " + o.target + "=" + o.value, 0}, diags);
   }
+}
+
+void apply_parameter_sets(FlatGraph& g, const std::vector<ParamSetDecl>& sets, Diagnostics& diags) {
+  for (const auto& s : sets) apply_parameter(g, s.path, s.param, s.value, s.where, diags);
 }
 
 }  // namespace agarre

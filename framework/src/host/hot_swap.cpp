@@ -393,9 +393,10 @@ void HotSwap::refresh_watch_list() {
   if (!options_.task_file.empty()) {
     std::error_code ec;
     files.insert(fs::weakly_canonical(options_.task_file, ec));
-    // The composite files the task includes, as the loader resolved them.
+    // The tasks it extends and the composite files it includes, as the loader resolved them.
     Diagnostics diags;
     const TaskDef def = load_task_file(options_.task_file, diags);
+    for (const auto& base : def.extends) files.insert(fs::weakly_canonical(base, ec));
     std::vector<const GraphDef*> todo{&def};
     while (!todo.empty()) {
       const GraphDef* g = todo.back();

@@ -261,10 +261,20 @@ std::string task_schema_xsd(const PluginHost& host) {
           </xs:restriction></xs:simpleType></xs:attribute>
         </xs:complexType></xs:element>
         <xs:element name="sequencer" type="Sequencer"/>
+        <xs:element name="set"><xs:complexType>
+          <xs:attribute name="param" type="xs:string"/>
+          <xs:attribute name="value" type="xs:string"/>
+          <xs:attribute name="component" type="xs:string"/>
+          <xs:attribute name="type" type="ComponentType"/>
+          <xs:attribute name="behavior" type="xs:string"/>
+          <xs:attribute name="composite" type="xs:string"/>
+          <xs:attribute name="file" type="xs:string"/>
+        </xs:complexType></xs:element>
         <xs:group ref="GraphElements"/>
       </xs:choice>
       <xs:attribute name="name" type="xs:string"/>
       <xs:attribute name="doc" type="xs:string"/>
+      <xs:attribute name="extends" type="xs:string"/>
     </xs:complexType>
   </xs:element>
   <xs:complexType name="CompositeBody">

@@ -85,7 +85,8 @@ bool instantiate(const FlatNode& fn, PluginHost& host, TaskNode& out, Diagnostic
     if (hint.empty() && !failed.empty())
       hint = "plugin libraries with load errors: " + join(failed) + "; see the warnings above or run 'agarre plugins -v'";
     if (hint.empty()) hint = "run 'agarre plugins' to list the known types";
-    diags.error(fn.where, "unknown component type '" + fn.type + "' for component '" + fn.path + "'", hint);
+    diags.error(fn.type_where.file.empty() ? fn.where : fn.type_where,
+                "unknown component type '" + fn.type + "' for component '" + fn.path + "'", hint);
     return false;
   }
   std::string error;
@@ -145,7 +146,11 @@ std::size_t Task::find(std::string_view path) const {
 
 std::unique_ptr<Task> Task::from_file(const std::string& path, PluginHost& host,
                                       const std::vector<ParamOverride>& overrides, Diagnostics& diags) {
-  TaskDef def = load_task_file(path, diags);
+  return from_definition(load_task_file(path, diags), host, overrides, diags);
+}
+
+std::unique_ptr<Task> Task::from_definition(const TaskDef& def, PluginHost& host, const std::vector<ParamOverride>& overrides,
+                                            Diagnostics& diags) {
   for (const auto& p : def.plugin_paths) host.add_search_path(p);
   host.discover(diags);
   return build(def, host, overrides, diags);
@@ -163,7 +168,7 @@ std::unique_ptr<Task> Task::build(const TaskDef& def, PluginHost& host, const st
   for (std::size_t i = 0; i < g.nodes.size(); ++i) all_made &= instantiate(g.nodes[i], host, task->nodes_[i], diags);
   task->edges_ = std::move(g.edges);
   // Wire what exists even when some nodes failed, to report connection errors as well.
-  const bool wired = task->wire(diags, &g);
+  const bool wired = task->wire(diags, &g, def.open_inputs);
   const bool scheduled = task->schedule(diags);
   if (def.clock == ClockMode::lockstep && !def.clock_source.empty()) {  // no source: the loader said so
     const auto idx = task->find(def.clock_source);
@@ -220,7 +225,7 @@ void Task::resolve_following_outputs() {
   }
 }
 
-bool Task::wire(Diagnostics& diags, const FlatGraph* flat) {
+bool Task::wire(Diagnostics& diags, const FlatGraph* flat, bool open_inputs) {
   bool ok = true;
   resolve_following_outputs();
   std::vector<std::vector<const FlatEdge*>> into(nodes_.size());
@@ -294,14 +299,16 @@ bool Task::wire(Diagnostics& diags, const FlatGraph* flat) {
     if (!n.component) continue;
     for (const auto& in : n.component->inputs()) {
       if (!in->required() || in->connected() || named.count({i, in->name()})) continue;
-      ok = false;
       // An input a composite exports is the composite's input to connect, where it is used.
       if (const auto exported = outermost_export(flat, i, in->name())) {
+        if (open_inputs) continue;  // a behavior checked alone: its user connects it
+        ok = false;
         const FlatComposite& fc = *exported->first;
         diags.error(fc.ref->where, "required input '" + exported->second + "' of composite '" + fc.path + "' (" + fc.ref->file + ") is not connected",
                     "connect it with <connect from=\"...\" to=\"" + fc.ref->id + "." + exported->second + "\"/>");
         continue;
       }
+      ok = false;
       // Connections are written with the id local to the file that declares the component.
       const std::string local = n.path.substr(n.path.rfind('/') + 1);
       diags.error(n.where, "required input '" + in->name() + "' of " + describe(n) + " is not connected",

@@ -34,9 +34,32 @@ class Reader {
       return task;
     }
     stack_.push_back({canonical(path), path});
+    extending_.push_back({canonical(path), path});
     read_task(root, path, task);
+    extending_.pop_back();
     stack_.pop_back();
     return task;
+  }
+
+  // A behavior file as a task of that one behavior, its inputs open (TaskDef::open_inputs).
+  TaskDef task_of_behavior(const std::string& path) {
+    TaskDef task;
+    task.file = path;
+    task.where = {path, 0};
+    task.name = fs::path(path).stem().string();
+    task.open_inputs = true;
+    CompositeRef ref{task.name, fs::path(path).filename().string(), {}, task.where, nullptr};
+    ref.def = composite_file(path, task.where);
+    task.composites.push_back(std::move(ref));
+    return task;
+  }
+
+  // The root element's name, or "" when the file cannot be read or parsed (the real read says why).
+  std::string root_name(const std::string& path) {
+    std::string text;
+    tinyxml2::XMLDocument doc;
+    if (!read_file(path, text) || doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return "";
+    return doc.RootElement()->Name();
   }
 
   std::shared_ptr<const CompositeDef> composite_file(const std::string& path, const SourceLocation& included_at) {
@@ -110,6 +133,10 @@ class Reader {
     return ec ? path : p.string();
   }
   static SourceLocation at(const std::string& file, const XMLElement* e) { return {file, e ? e->GetLineNum() : 0}; }
+  // "line 12" in the file being read, "base.xml:12" in another (a task it extends).
+  static std::string place(const SourceLocation& first, const std::string& file) {
+    return first.file == file ? "line " + std::to_string(first.line) : first.str();
+  }
   static std::string root_hint(const char* got, const char* want) {
     return did_you_mean(got, {want}).empty() ? "" : "did you mean <" + std::string(want) + ">?";
   }
@@ -251,7 +278,7 @@ class Reader {
   }
 
   // Reads a graph element (component, composite, connect) into `g`; false if `e` is not one.
-  bool read_graph_element(const XMLElement* e, const std::string& file, GraphDef& g, std::map<std::string, int>& ids) {
+  bool read_graph_element(const XMLElement* e, const std::string& file, GraphDef& g, std::map<std::string, SourceLocation>& ids) {
     const std::string_view name = e->Name();
     const auto claim_id = [&](const std::string& id) {
       if (!valid_id(id)) {
@@ -259,10 +286,10 @@ class Reader {
         return false;
       }
       if (auto it = ids.find(id); it != ids.end()) {
-        diags_.error(at(file, e), "duplicate id '" + id + "' (first used at line " + std::to_string(it->second) + ")");
+        diags_.error(at(file, e), "duplicate id '" + id + "' (first used at " + place(it->second, file) + ")");
         return false;
       }
-      ids[id] = e->GetLineNum();
+      ids[id] = at(file, e);
       return true;
     };
     if (name == "component") {
@@ -270,7 +297,7 @@ class Reader {
       auto id = required(e, file, "id");
       auto type = required(e, file, "type");
       auto params = params_of(e, file);
-      if (id && type && claim_id(*id)) g.components.push_back({*id, *type, std::move(params), at(file, e)});
+      if (id && type && claim_id(*id)) g.components.push_back({*id, *type, std::move(params), at(file, e), at(file, e)});
       return true;
     }
     if (name == "composite" || name == "behavior") {
@@ -309,13 +336,19 @@ class Reader {
   }
 
   void read_task(const XMLElement* root, const std::string& file, TaskDef& task) {
-    check_attributes(root, file, {"name", "doc"});
+    check_attributes(root, file, {"name", "doc", "extends"});
+    std::map<std::string, SourceLocation> ids;
+    if (const char* base = root->Attribute("extends")) {
+      read_base(root, file, base, task);
+      for (const auto& c : task.components) ids.emplace(c.id, c.where);
+      for (const auto& c : task.composites) ids.emplace(c.id, c.where);
+    }
+    task.file = file;
     task.where = at(file, root);
     task.name = root->Attribute("name") ? root->Attribute("name") : fs::path(file).stem().string();
     // The name is a folder name (${out} is out/<name> without --out): no path may hide in it.
     if (root->Attribute("name") && !valid_id(task.name))
       diags_.error(task.where, "invalid task name '" + task.name + "': it names the output folder out/<name>; use letters, digits, '_' and '-' only");
-    std::map<std::string, int> ids;
     std::map<std::string, int> settings_seen;  // <clock>, <run>, <executor>: line of each
     const fs::path dir = fs::path(file).parent_path();
     for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
@@ -386,19 +419,209 @@ class Reader {
         }
       } else if (n == "sequencer") {
         if (task.sequencer) {
-          diags_.error(at(file, e), "<sequencer> is given twice (first at line " + std::to_string(task.sequencer->where.line) +
+          diags_.error(at(file, e), "<sequencer> is given twice (first at " + place(task.sequencer->where, file) +
                                         "): a task has at most one sequencer");
           continue;
         }
         task.sequencer = read_sequencer(e, file);
+      } else if (n == "set") {
+        read_set(e, file, task);
       } else {
         // A near miss of <sequencer> gets its hint; the list stays the graph and settings elements
         // (tests/xml/cases/unknown_element.xml pins its text).
         const std::vector<std::string> listed{"plugins", "clock", "run", "executor", "component", "composite", "connect", "splice"};
-        std::string hint = did_you_mean(std::string(n), {"sequencer"});
+        std::string hint = did_you_mean(std::string(n), {"sequencer", "set"});
         if (hint.empty()) hint = hint_or_list(std::string(n), listed, "elements");
         diags_.error(at(file, e), "unknown element <" + std::string(n) + "> in a task", hint);
       }
+    }
+  }
+
+  // <task extends="base.xml">: reads the base task (and the ones it extends) into `task`, which
+  // this file then changes. The path is relative to this file; chains are bounded and acyclic.
+  void read_base(const XMLElement* root, const std::string& file, const std::string& rel, TaskDef& task) {
+    const auto where = at(file, root);
+    if (rel.empty()) {
+      diags_.error(where, "'extends' names no file", "extends=\"task.xml\", relative to this file");
+      return;
+    }
+    const std::string path = (fs::path(file).parent_path() / rel).lexically_normal().string();
+    const std::string key = canonical(path);
+    const auto chain = [&] {
+      std::vector<std::string> names;
+      for (const auto& f : extending_) names.push_back(f.shown);
+      names.push_back(path);
+      return join(names, " -> ");
+    };
+    if (std::any_of(extending_.begin(), extending_.end(), [&](const Including& f) { return f.key == key; })) {
+      diags_.error(where, "task '" + path + "' extends itself (" + chain() + ")");
+      return;
+    }
+    if (extending_.size() > kMaxExtendsDepth) {
+      diags_.error(where, "tasks extend each other more than " + std::to_string(kMaxExtendsDepth) + " deep (" + chain() + ")",
+                   "extend the task that has what you need directly");
+      return;
+    }
+    std::string text;
+    if (!read_file(path, text)) {
+      diags_.error(where, "cannot read the task it extends, '" + path + "': " + last_io_error_);
+      return;
+    }
+    tinyxml2::XMLDocument doc;
+    const XMLElement* base = parse(doc, text, path);
+    if (!base) return;
+    if (std::string_view(base->Name()) != "task") {
+      diags_.error(where, "'" + path + "' is not a task (its root element is <" + base->Name() + ">): a task extends a task",
+                   "include a behavior with <behavior id=\"...\" file=\"" + rel + "\"/>");
+      return;
+    }
+    extending_.push_back({key, path});
+    read_task(base, path, task);
+    extending_.pop_back();
+    task.extends.insert(task.extends.begin(), path);
+  }
+
+  // <set param="path.name" value="..."/>, <set component="path" type="..."/> or
+  // <set behavior="path" file="..."/> (docs/task-xml.md#extends-and-set). Types and files change the
+  // declarations here; parameters apply after flattening, over every value the files give.
+  void read_set(const XMLElement* e, const std::string& file, TaskDef& task) {
+    check_attributes(e, file, {"param", "value", "component", "type", "behavior", "composite", "file", "state", "timeout_s"});
+    const auto where = at(file, e);
+    struct Form {
+      const char* target;
+      const char* with;
+    };
+    static constexpr Form forms[] = {
+        {"param", "value"}, {"component", "type"}, {"behavior", "file"}, {"composite", "file"}, {"state", "timeout_s"}};
+    const Form* form = nullptr;
+    int targets = 0;
+    for (const auto& f : forms)
+      if (e->Attribute(f.target)) form = &f, ++targets;
+    const std::string usage =
+        "<set param=\"path.name\" value=\"...\"/>, <set component=\"path\" type=\"...\"/>, <set behavior=\"path\" file=\"...\"/> "
+        "or <set state=\"name\" timeout_s=\"...\"/>";
+    if (targets != 1) {
+      diags_.error(where, targets == 0 ? "<set> names nothing to change" : "<set> names more than one thing to change", usage);
+      return;
+    }
+    for (const auto& f : forms)
+      if (e->Attribute(f.with) && std::string_view(f.with) != form->with)
+        diags_.error(where, "'" + std::string(f.with) + "' does not go with '" + form->target + "' in a <set>", usage);
+    const char* with = e->Attribute(form->with);
+    if (!with) {
+      diags_.error(where, "<set " + std::string(form->target) + "> needs a '" + form->with + "' attribute", usage);
+      return;
+    }
+    const std::string target = e->Attribute(form->target);
+    if (std::string_view(form->target) == "param") {
+      const auto dot = target.rfind('.');
+      if (dot == std::string::npos || dot == 0 || dot + 1 == target.size()) {
+        diags_.error(where, "'param' must be 'path.parameter', got '" + target + "'", "for example sim.scene or mission/approach/law.gain");
+        return;
+      }
+      const std::string path = target.substr(0, dot), name = target.substr(dot + 1);
+      if (sets_sequencer(task, path)) {
+        auto& params = task.sequencer->params;
+        auto p = std::find_if(params.begin(), params.end(), [&](const ParamAssignment& a) { return a.name == name; });
+        if (p != params.end()) *p = {name, with, where};
+        else params.push_back({name, with, where});
+        return;
+      }
+      task.param_sets.push_back({path, name, with, where});
+      return;
+    }
+    if (!*with) {
+      diags_.error(where, "<set " + std::string(form->target) + "> needs a non-empty '" + form->with + "' attribute");
+      return;
+    }
+    if (std::string_view(form->target) == "state") {
+      set_state_timeout(task, target, with, where);
+      return;
+    }
+    const Declaration found = declaration(task, target, where);
+    if (std::string_view(form->target) == "component") {
+      if (found.composite)
+        diags_.error(where, "'" + target + "' is a behavior, not a component", "choose its file with <set behavior=\"" + target + "\" file=\"...\"/>");
+      if (!found.component) return;
+      found.component->type = with;
+      found.component->type_where = where;
+      return;
+    }
+    if (found.component)
+      diags_.error(where, "'" + target + "' is a component, not a behavior", "choose its type with <set component=\"" + target + "\" type=\"...\"/>");
+    if (!found.composite) return;
+    found.composite->file = with;
+    found.composite->def = composite_file((fs::path(file).parent_path() / with).lexically_normal().string(), where);
+  }
+
+  // <set state="grasp_approach" timeout_s="60"/>: a state of the task's sequencer, bound already.
+  void set_state_timeout(TaskDef& task, const std::string& state, const std::string& value, const SourceLocation& where) {
+    if (!task.sequencer) {
+      diags_.error(where, "<set state>: the task has no <sequencer>");
+      return;
+    }
+    auto& states = task.sequencer->states;
+    auto st = std::find_if(states.begin(), states.end(), [&](const SequencerStateDecl& d) { return d.name == state; });
+    if (st == states.end()) {
+      std::vector<std::string> names;
+      for (const auto& d : states) names.push_back(d.name);
+      diags_.error(where, "<set state>: the sequencer binds no state '" + state + "'", hint_or_list(state, names, "states"));
+      return;
+    }
+    const auto v = number(value);
+    if (!v || *v <= 0) {
+      diags_.error(where, "timeout_s must be a positive number of seconds, got '" + value + "'");
+      return;
+    }
+    st->timeout_s = *v;
+  }
+
+  // "sequencer.max_retries": the sequencer's name, unless a component or behavior has it too.
+  static bool sets_sequencer(const TaskDef& task, const std::string& path) {
+    if (!task.sequencer || task.sequencer->name != path) return false;
+    const auto named = [&](const auto& d) { return d.id == path; };
+    return std::none_of(task.components.begin(), task.components.end(), named) &&
+           std::none_of(task.composites.begin(), task.composites.end(), named);
+  }
+
+  struct Declaration {
+    ComponentDecl* component = nullptr;
+    CompositeRef* composite = nullptr;
+  };
+  // The declaration `path` names ("mission/approach/tracker": tracker, in the behavior approach,
+  // in the behavior mission of the task), or an error at `where` with did-you-mean. Each behavior
+  // on the way is copied, so that the change is this use's only, not every user's of the file.
+  Declaration declaration(GraphDef& task, const std::string& path, const SourceLocation& where) {
+    GraphDef* graph = &task;
+    std::string inside = "the task";
+    std::string walked;
+    for (std::size_t begin = 0;;) {
+      const auto slash = path.find('/', begin);
+      const std::string id = path.substr(begin, slash == std::string::npos ? std::string::npos : slash - begin);
+      const bool last = slash == std::string::npos;
+      auto c = std::find_if(graph->components.begin(), graph->components.end(), [&](const ComponentDecl& d) { return d.id == id; });
+      auto b = std::find_if(graph->composites.begin(), graph->composites.end(), [&](const CompositeRef& r) { return r.id == id; });
+      if (c == graph->components.end() && b == graph->composites.end()) {
+        std::vector<std::string> ids;
+        for (const auto& d : graph->components) ids.push_back(d.id);
+        for (const auto& r : graph->composites) ids.push_back(r.id);
+        std::string hint = did_you_mean(id, ids);
+        if (hint.empty()) hint = ids.empty() ? "there is nothing there" : "there: " + join(ids);
+        diags_.error(where, "<set>: no component or behavior '" + id + "' in " + inside, hint);
+        return {};
+      }
+      if (last) return c != graph->components.end() ? Declaration{&*c, nullptr} : Declaration{nullptr, &*b};
+      if (c != graph->components.end()) {
+        diags_.error(where, "<set>: '" + (walked.empty() ? id : walked + "/" + id) + "' is a component: nothing is inside it");
+        return {};
+      }
+      if (!b->def) return {};  // its file could not be read: reported where it is included
+      auto copy = std::make_shared<CompositeDef>(*b->def);
+      graph = copy.get();
+      b->def = std::move(copy);
+      walked = walked.empty() ? id : walked + "/" + id;
+      inside = "behavior '" + walked + "' (" + b->file + ")";
+      begin = slash + 1;
     }
   }
 
@@ -475,7 +698,7 @@ class Reader {
     check_attributes(root, file, {"name", "doc"});
     def.name = root->Attribute("name") ? root->Attribute("name") : fs::path(file).stem().string();
     def.doc = root->Attribute("doc") ? root->Attribute("doc") : "";
-    std::map<std::string, int> ids;
+    std::map<std::string, SourceLocation> ids;
     std::map<std::string, int> exported;
     const auto claim_export = [&](const XMLElement* e, const std::string& kind, const std::string& n) {
       auto key = kind + ":" + n;
@@ -523,6 +746,7 @@ class Reader {
     std::string shown;  // as named in messages
   };
   std::vector<Including> stack_;
+  std::vector<Including> extending_;  // the task files being read, the extending one first
   std::map<std::string, std::shared_ptr<const CompositeDef>> cache_;
 };
 
@@ -543,6 +767,13 @@ TaskDef load_task_file(const std::string& path, Diagnostics& diags) {
     return t;
   }
   return r.task_from_text(text, path);
+}
+
+TaskDef load_task_or_behavior_file(const std::string& path, Diagnostics& diags) {
+  Reader r(diags);
+  const std::string root = r.root_name(path);
+  if (root == "behavior" || root == "composite") return r.task_of_behavior(path);
+  return load_task_file(path, diags);
 }
 
 std::shared_ptr<const CompositeDef> load_composite_file(const std::string& path, Diagnostics& diags) {

@@ -18,6 +18,7 @@ struct FlatNode {
   std::string type;
   std::vector<ParamAssignment> params;  // in order of application: later ones win
   SourceLocation where;
+  SourceLocation type_where;  // where the type was chosen (the declaration, or a <set>)
 };
 
 struct FlatEdge {
@@ -54,7 +55,7 @@ struct FlatGraph {
 inline constexpr std::size_t kMaxExpandedComponents = 20000;
 inline constexpr std::size_t kMaxCompositeDepth = 32;
 
-// Expands every composite, then applies the task's <splice> elements.
+// Expands every composite, then applies the task's <splice> elements and its <set param> lines.
 FlatGraph flatten(const TaskDef& task, Diagnostics& diags);
 
 // "--set path.param=value": `path` is a node path or a composite path (exported parameter).
@@ -66,5 +67,7 @@ struct ParamOverride {
 std::variant<ParamOverride, std::string> parse_override(std::string_view text);
 // Appends the overrides to the nodes they name; unknown names become errors.
 void apply_overrides(FlatGraph& g, const std::vector<ParamOverride>& overrides, Diagnostics& diags);
+// The same for a task's <set param> lines, each reported at its file and line (flatten calls it).
+void apply_parameter_sets(FlatGraph& g, const std::vector<ParamSetDecl>& sets, Diagnostics& diags);
 
 }  // namespace agarre

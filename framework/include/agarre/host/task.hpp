@@ -41,6 +41,9 @@ class Task {
   // Returns null when there were errors (all of them are in `diags`).
   static std::unique_ptr<Task> from_file(const std::string& path, PluginHost& host,
                                          const std::vector<ParamOverride>& overrides, Diagnostics& diags);
+  // The same for a loaded definition (load_task_or_behavior_file, for agarre validate).
+  static std::unique_ptr<Task> from_definition(const TaskDef& def, PluginHost& host,
+                                               const std::vector<ParamOverride>& overrides, Diagnostics& diags);
   static std::unique_ptr<Task> build(const TaskDef& def, PluginHost& host, const std::vector<ParamOverride>& overrides,
                                      Diagnostics& diags);
   // Builds from components made in code (tests, benchmarks): nodes are given, edges by path.
@@ -84,7 +87,8 @@ class Task {
  private:
   Task() = default;
   // `flat`, when the task comes from XML, lets errors name composites and connections as written.
-  bool wire(Diagnostics& diags, const FlatGraph* flat = nullptr);
+  // `open_inputs`: exported inputs of composites may stay unconnected (TaskDef::open_inputs).
+  bool wire(Diagnostics& diags, const FlatGraph* flat = nullptr, bool open_inputs = false);
   void resolve_following_outputs();
   bool schedule(Diagnostics& diags);
   void report_cycles(Diagnostics& diags) const;

@@ -29,6 +29,7 @@ struct ComponentDecl {
   std::string type;
   std::vector<ParamAssignment> params;
   SourceLocation where;
+  SourceLocation type_where;  // where the type was chosen: `where`, or a <set component type>
 };
 
 struct CompositeDef;
@@ -130,6 +131,15 @@ struct SpliceDecl {
   SourceLocation where;
 };
 
+// <set param="path.name" value="..."/> (docs/task-xml.md#extends-and-set): a parameter of a node or an
+// exported parameter of a composite, by path, applied after every value the files give.
+struct ParamSetDecl {
+  std::string path;  // "sim", "mission/approach/law"
+  std::string param;
+  std::string value;
+  SourceLocation where;
+};
+
 enum class ClockMode { wall, free, lockstep };
 enum class ErrorPolicy { continue_run, stop_run };
 
@@ -149,6 +159,13 @@ struct TaskDef : GraphDef {
   double step_deadline_s = 1.0;  // a step that takes longer fails (the executor's watchdog)
   std::optional<SequencerDecl> sequencer;  // at most one per task
   std::vector<SpliceDecl> splices;
+  // <task extends="..."> (docs/task-xml.md#extends-and-set): the tasks this one extends, nearest first,
+  // and the <set param> lines of all of them, the base's first.
+  std::vector<std::string> extends;
+  std::vector<ParamSetDecl> param_sets;
+  // A behavior file checked alone (agarre validate behaviors/x.xml): the task is that one
+  // behavior, and the inputs it exports may stay unconnected.
+  bool open_inputs = false;
 };
 
 }  // namespace agarre

@@ -1,0 +1,2 @@
+<!-- A link of the chain extends_too_deep.xml follows. -->
+<task extends="deep_3.xml"/>
