@@ -2,8 +2,9 @@
 <!-- Primary perception (thesis §4.2): binarize, extract every object with its holes (smoothed,
      m-sampled, clockwise), select one. Its `roi` output, fed back with delay="1" to the
      camera's roi input, makes later cycles process only a window around the object (§7.3).
-     To binarize another way, copy this file and change the type of `binarize` to
-     vision.binarize_otsu or vision.binarize_adaptive: they have the same ports. -->
+     To binarize another way, a task changes the type of `binarize` in its use of this file,
+     <set component="left_perception/binarize" type="vision.binarize_otsu"/> (or
+     vision.binarize_adaptive: the same ports; tasks/grasp_mission_otsu.xml). -->
 <behavior name="primary_perception" doc="Binarization, object extraction and selection of one image.">
   <input name="image" to="binarize.image" doc="Grey or colour image, with its region of interest"/>
   <input name="reference" to="select.reference" doc="Point for the closest/farthest criteria (optional)"/>

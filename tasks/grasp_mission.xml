@@ -14,8 +14,10 @@
      The grasp is tracked with the B-spline translation (translation="bspline" below): with the
      moments the tracked grasp points wander along the object and the law settles less often
      (docs/mission.md: 27 of 44 objects against 42 in the campaign).
-     Variants, XML only: grasp_mission_floating.xml (the floating gripper), grasp_mission_moments.xml,
-     grasp_mission_homography_6dof.xml, grasp_mission_otsu.xml. -->
+     Variants extend this file and change only what differs (<task extends="grasp_mission.xml">
+     with <set> lines, docs/task-xml.md): grasp_mission_floating.xml (the floating gripper),
+     grasp_mission_moments.xml, grasp_mission_homography_6dof.xml, grasp_mission_otsu.xml,
+     grasp_mission_baseline_floating.xml. A change here reaches all of them. -->
 <task name="grasp_mission" doc="Grasps the scene's object with the simulated arm from rendered stereo images and lifts it.">
   <clock mode="lockstep" period="0.04" source="sim"/>
   <run cycles="3000"/>

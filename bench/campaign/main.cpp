@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
     set("series.file=" + f.series.string());
     set("video.video=" + f.video.string());
     if (!o.video) set("video.every=1000000");
-    if (!thesis) set("mission.method=" + m.method);
+    if (!thesis) set("mission/approach.method=" + m.method);  // the baseline approach's (grasp_approach_baseline.xml)
     if (spec.perturbations.calibration) {
       set("mission/approach.calibration=" + f.calibration.string());
       set("mission/close.calibration=" + f.calibration.string());

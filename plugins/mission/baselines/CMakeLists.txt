@@ -3,7 +3,7 @@
 # sampler scored by force closure. A framework-free library (agarre::grasp_baselines) and a small
 # plugin (agarre_baseline, component baseline.grasp) whose grasp port is grasp.search's, so an
 # XML task variant swaps it for the thesis's grasp search and tracking
-# (behaviors/grasp_approach_baseline.xml here, tasks/grasp_mission_baseline_floating.xml).
+# (behaviors/grasp_approach_baseline.xml here, put in the mission by tasks/grasp_mission_baseline_floating.xml).
 agarre_add_algorithm_library(agarre_grasp_baselines ALIAS grasp_baselines
   SOURCES
   src/contour_normals.cpp

@@ -1,9 +1,12 @@
 <?xml version="1.0"?>
-<!-- behaviors/grasp_approach.xml with a baseline grasp instead of the thesis's grasp search and
-     tracking (issue 8, the grasp campaign): baseline.grasp (naive or antipodal, param method)
-     takes the tracker's place and ports, so the stereo translation, the target generator and
-     the control law are the default approach's. Keep the two files in step: everything but the
-     `tracker` component and its parameters is the same. -->
+<!-- The grasp approach of behaviors/grasp_approach.xml with a baseline grasp instead of the
+     thesis's grasp search and tracking (issue 8, the grasp campaign): baseline.grasp (naive or
+     antipodal, param method) takes the tracker's place and ports, so the stereo translation and
+     the control law are the default approach's. A behavior of its own, not a <set> on
+     grasp_approach.xml: the tracker's parameters, its depth input and the generator's settings
+     differ. tasks/grasp_mission_baseline_floating.xml puts it in the mission's place of the
+     approach with <set behavior="mission/approach" file="...">; it exports what
+     behaviors/grasp_mission.xml reads of an approach. -->
 <behavior name="grasp_approach_baseline" doc="The grasp approach of figure 3.6 with a baseline grasp (baseline.grasp) instead of the grasp search and tracking.">
   <input name="left_object" to="tracker.object stereo.reference_object generator.left_object" doc="The object selected in the left image (primary perception)"/>
   <input name="right_object" to="stereo.object generator.right_object" doc="The same object in the right image"/>
@@ -15,6 +18,7 @@
   <output name="right_grasp" from="stereo.grasp" doc="The same grasp on the right image"/>
   <output name="points" from="stereo.points" doc="3D grasp points [X1 Y1 Z1 X2 Y2 Z2] in the left camera frame (m)"/>
   <output name="tracking_status" from="tracker.status" doc="The grasp tracker's status"/>
+  <output name="grasp_evaluation" from="tracker.status" doc="The baseline's status and reason, in the place of the tracker's evaluation text"/>
   <output name="gate_status" from="gate.status" doc="The stereo gate's status"/>
   <output name="target_status" from="generator.status" doc="The target generator's status"/>
   <output name="left_target" from="generator.left_points" doc="Target grasp points in the left image [u1 v1 u2 v2]"/>
