@@ -2,9 +2,8 @@
 <!-- Primary perception (thesis §4.2): binarize, extract every object with its holes (smoothed,
      m-sampled, clockwise), select one. Its `roi` output, fed back with delay="1" to the
      camera's roi input, makes later cycles process only a window around the object (§7.3).
-     To binarize another way, a task changes the type of `binarize` in its use of this file,
-     <set component="left_perception/binarize" type="vision.binarize_otsu"/> (or
-     vision.binarize_adaptive: the same ports; tasks/grasp_mission_otsu.xml). -->
+     To binarize another way, give `binarizer` another type of the same ports:
+     vision.binarize_otsu or vision.binarize_adaptive (tasks/grasp_mission_otsu.xml). -->
 <behavior name="primary_perception" doc="Binarization, object extraction and selection of one image.">
   <input name="image" to="binarize.image" doc="Grey or colour image, with its region of interest"/>
   <input name="reference" to="select.reference" doc="Point for the closest/farthest criteria (optional)"/>
@@ -14,6 +13,7 @@
   <output name="roi" from="select.roi" doc="Window around the selected object, for the next cycle"/>
   <output name="binary" from="binarize.binary" doc="The binary image"/>
   <output name="threshold" from="binarize.threshold" doc="The grey-level threshold"/>
+  <param name="binarizer" type_of="binarize" doc="The type of binarize: vision.binarize_histogram (the histogram valley, §4.2.1), vision.binarize_otsu or vision.binarize_adaptive"/>
   <param name="polarity" to="binarize.polarity" doc="dark_objects, light_objects or automatic"/>
   <param name="smoothing_sigma" to="extract.smoothing_sigma" doc="Gaussian smoothing of the contours"/>
   <param name="m" to="extract.m" doc="m-sampling of the contours"/>

@@ -3,6 +3,6 @@
      primary perceptions instead of the histogram valley of thesis §4.2.1: the same ports and
      parameters but the histogram's. -->
 <task extends="grasp_mission.xml" name="grasp_mission_otsu" doc="The grasp mission with Otsu's threshold instead of the histogram valley.">
-  <set component="left_perception/binarize" type="vision.binarize_otsu"/>
-  <set component="right_perception/binarize" type="vision.binarize_otsu"/>
+  <set param="left_perception.binarizer" value="vision.binarize_otsu"/>
+  <set param="right_perception.binarizer" value="vision.binarize_otsu"/>
 </task>

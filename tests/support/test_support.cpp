@@ -40,6 +40,13 @@ Loaded load_text(const std::string& xml, const std::string& path, const std::vec
   return l;
 }
 
+double double_parameter(const Loaded& l, const std::string& path, const std::string& name) {
+  REQUIRE(l.task);
+  const auto i = l.task->find(path);
+  REQUIRE(i < l.task->nodes().size());
+  return std::get<double>(l.task->nodes()[i].component->parameter(name));
+}
+
 Loaded load_file(const std::string& path, const std::vector<ParamOverride>& overrides) {
   Loaded l;
   l.host = std::make_unique<PluginHost>();

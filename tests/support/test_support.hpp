@@ -37,6 +37,8 @@ struct Loaded {
 Loaded load_text(const std::string& xml, const std::string& path = "inline.xml",
                  const std::vector<ParamOverride>& overrides = {});
 Loaded load_file(const std::string& path, const std::vector<ParamOverride>& overrides = {});
+// The value of the double parameter `name` of the component at `path` of a loaded task.
+double double_parameter(const Loaded& l, const std::string& path, const std::string& name);
 // The value on output `port` of the component at `path` this cycle; null when absent.
 // Throws std::logic_error when there is no such port or its type is not T (a test mistake).
 template <PortType T>

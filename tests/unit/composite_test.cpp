@@ -8,11 +8,6 @@ using namespace agarre;
 using namespace agarre::test;
 
 namespace {
-double param_of(const Loaded& l, const std::string& path, const std::string& name) {
-  const auto i = l.task->find(path);
-  REQUIRE(i < l.task->nodes().size());
-  return std::get<double>(l.task->nodes()[i].component->parameter(name));
-}
 
 // A two-level set-up: outer.xml includes inner.xml twice.
 std::string make_nested(const std::string& dir) {
@@ -63,18 +58,18 @@ TEST_CASE("parameter precedence: inner value < composite default < includer < --
   {
     auto l = load_file(task);
     REQUIRE(l.task);
-    CHECK(param_of(l, "o/a/g", "gain") == 3.0);   // inner.xml default beats the inner <param> 7
-    CHECK(param_of(l, "o/b/g", "gain") == 5.0);   // outer.xml's value beats the default
-    CHECK(param_of(l, "o/a/lp", "alpha") == 0.25);
-    CHECK(param_of(l, "o/b/lp", "alpha") == 0.5);  // not given anywhere: the component default
+    CHECK(double_parameter(l, "o/a/g", "gain") == 3.0);   // inner.xml default beats the inner <param> 7
+    CHECK(double_parameter(l, "o/b/g", "gain") == 5.0);   // outer.xml's value beats the default
+    CHECK(double_parameter(l, "o/a/lp", "alpha") == 0.25);
+    CHECK(double_parameter(l, "o/b/lp", "alpha") == 0.5);  // not given anywhere: the component default
   }
   {
     auto l = load_file(task, {{"o.gain", "9"}, {"o/b/lp.alpha", "0.75"}});
     INFO(l.errors());
     REQUIRE(l.task);
-    CHECK(param_of(l, "o/a/g", "gain") == 9.0);  // --set on the composite's exported parameter
-    CHECK(param_of(l, "o/b/g", "gain") == 9.0);
-    CHECK(param_of(l, "o/b/lp", "alpha") == 0.75);  // --set on an inner component directly
+    CHECK(double_parameter(l, "o/a/g", "gain") == 9.0);  // --set on the composite's exported parameter
+    CHECK(double_parameter(l, "o/b/g", "gain") == 9.0);
+    CHECK(double_parameter(l, "o/b/lp", "alpha") == 0.75);  // --set on an inner component directly
   }
 }
 
@@ -83,8 +78,8 @@ TEST_CASE("the composite in behaviors/ runs as one filter in the demo task", "[c
   INFO(l.errors());
   REQUIRE(l.task);
   CHECK(l.task->find("filter/smooth") < l.task->nodes().size());
-  CHECK(param_of(l, "filter/smooth", "alpha") == 0.1);
-  CHECK(param_of(l, "filter/scale", "gain") == 0.5);
+  CHECK(double_parameter(l, "filter/smooth", "alpha") == 0.1);
+  CHECK(double_parameter(l, "filter/scale", "gain") == 0.5);
 }
 
 TEST_CASE("an override names an unknown path or parameter with a hint", "[composite]") {

@@ -9,18 +9,14 @@ using namespace agarre;
 using namespace agarre::test;
 
 namespace {
-double param_of(const Loaded& l, const std::string& path, const std::string& name) {
-  const auto i = l.task->find(path);
-  REQUIRE(i < l.task->nodes().size());
-  return std::get<double>(l.task->nodes()[i].component->parameter(name));
-}
 std::string type_of(const Loaded& l, const std::string& path) {
   const auto i = l.task->find(path);
   REQUIRE(i < l.task->nodes().size());
   return l.task->nodes()[i].type;
 }
 
-// base.xml: a ramp through two uses of one behavior (a low-pass, then a gain) into a sum.
+// base.xml: a ramp through two uses of a behavior (a low-pass, then a gain) into a sum, then
+// through two uses of another (one gain whose type is a parameter) into a console.
 std::string make_base(const std::string& dir) {
   write_file(dir + "/behaviors/smoother.xml", R"(<behavior name="smoother">
   <input name="in" to="smooth.in"/>
@@ -31,35 +27,25 @@ std::string make_base(const std::string& dir) {
   <component id="scale" type="demo.gain"><param name="gain" value="2"/></component>
   <connect from="smooth.out" to="scale.in"/>
 </behavior>)");
-  write_file(dir + "/behaviors/scaler.xml", R"(<behavior name="scaler">
-  <input name="in" to="scale.in"/>
-  <output name="out" from="scale.out"/>
-  <param name="alpha" to="scale.gain"/>
-  <param name="gain" to="scale.gain"/>
-  <component id="scale" type="demo.gain"/>
-</behavior>)");
   write_file(dir + "/behaviors/stage.xml", R"(<behavior name="stage">
   <input name="in" to="stage.in"/>
   <output name="out" from="stage.out"/>
+  <param name="stage_type" type_of="stage"/>
   <component id="stage" type="demo.gain"/>
 </behavior>)");
+  // a and b: two uses of one file; c and d: two of another, in series.
   return write_file(dir + "/base.xml", R"(<task name="base">
-  <clock mode="free"/>
   <run cycles="5"/>
   <component id="src" type="demo.ramp"/>
   <behavior id="a" file="behaviors/smoother.xml"><param name="alpha" value="0.3"/></behavior>
   <behavior id="b" file="behaviors/smoother.xml"/>
-  <component id="sum" type="demo.sum"/>
-  <connect from="src.value" to="a.in"/>
-  <connect from="src.value" to="b.in"/>
-  <connect from="a.out" to="sum.a"/>
-  <connect from="b.out" to="sum.b"/>
   <behavior id="c" file="behaviors/stage.xml"/>
   <behavior id="d" file="behaviors/stage.xml"/>
+  <component id="sum" type="demo.sum"/>
   <component id="log" type="demo.console"/>
-  <connect from="sum.out" to="c.in"/>
-  <connect from="c.out" to="d.in"/>
-  <connect from="d.out" to="log.value"/>
+  <connect from="src.value" to="a.in"/> <connect from="src.value" to="b.in"/>
+  <connect from="a.out" to="sum.a"/> <connect from="b.out" to="sum.b"/>
+  <connect from="sum.out" to="c.in"/> <connect from="c.out" to="d.in"/> <connect from="d.out" to="log.value"/>
 </task>)");
 }
 }  // namespace
@@ -78,8 +64,8 @@ TEST_CASE("a task that extends another is the base with its <set> lines applied"
   REQUIRE(l.task);
   CHECK(l.task->settings().name == "fast");  // its own name: ${out} is out/fast
   CHECK(l.task->settings().cycles == 7u);
-  CHECK(param_of(l, "a/smooth", "alpha") == 0.9);  // over the includer's 0.3
-  CHECK(param_of(l, "b/scale", "gain") == 4.0);
+  CHECK(double_parameter(l, "a/smooth", "alpha") == 0.9);  // over the includer's 0.3
+  CHECK(double_parameter(l, "b/scale", "gain") == 4.0);
   CHECK(type_of(l, "c/stage") == "demo.limit");
   CHECK(type_of(l, "d/stage") == "demo.gain");  // the other use of the file is untouched
 }
@@ -87,21 +73,26 @@ TEST_CASE("a task that extends another is the base with its <set> lines applied"
 TEST_CASE("a <set> chooses a behavior file; the includer's values stay; --set still wins", "[variants]") {
   const auto dir = scratch_dir("variants_file");
   make_base(dir);
-  const auto variant = write_file(dir + "/scaled.xml", R"(<task extends="base.xml">
-  <set behavior="a" file="behaviors/scaler.xml"/>
-  <set param="b.gain" value="3"/>
+  const auto variant = write_file(dir + "/staged.xml", R"(<task extends="base.xml">
+  <set behavior="b" file="behaviors/stage.xml"/>
+  <set param="a.gain" value="3"/>
 </task>)");
   {
     auto l = load_file(variant);
     INFO(l.errors());
     REQUIRE(l.task);
-    CHECK(l.task->find("a/smooth") == l.task->nodes().size());
-    CHECK(param_of(l, "a/scale", "gain") == 0.3);  // base's <param name="alpha" value="0.3"/> on the new file
-    CHECK(param_of(l, "b/scale", "gain") == 3.0);
+    CHECK(l.task->find("b/smooth") == l.task->nodes().size());
+    CHECK(type_of(l, "b/stage") == "demo.gain");
+    CHECK(double_parameter(l, "a/scale", "gain") == 3.0);
+    auto set = load_file(variant, {{"a.gain", "6"}});
+    REQUIRE(set.task);
+    CHECK(double_parameter(set, "a/scale", "gain") == 6.0);
   }
-  auto l = load_file(variant, {{"b.gain", "6"}});
-  REQUIRE(l.task);
-  CHECK(param_of(l, "b/scale", "gain") == 6.0);
+  // The base gives a's alpha: a file in a's place must export it.
+  const auto lacking = write_file(dir + "/lacking.xml", R"(<task extends="base.xml"><set behavior="a" file="behaviors/stage.xml"/></task>)");
+  auto l = load_file(lacking);
+  CHECK_FALSE(l.task);
+  CHECK_THAT(l.errors(), Catch::Contains(dir + "/base.xml:4: error: composite 'a' (behaviors/stage.xml) has no parameter 'alpha'"));
 }
 
 TEST_CASE("extends chains: a variant of a variant, each <set> in order, base first", "[variants]") {
@@ -112,8 +103,8 @@ TEST_CASE("extends chains: a variant of a variant, each <set> in order, base fir
   auto l = load_file(two);
   INFO(l.errors());
   REQUIRE(l.task);
-  CHECK(param_of(l, "b/scale", "gain") == 8.0);
-  CHECK(param_of(l, "a/scale", "gain") == 5.0);
+  CHECK(double_parameter(l, "b/scale", "gain") == 8.0);
+  CHECK(double_parameter(l, "a/scale", "gain") == 5.0);
   Diagnostics diags;
   const TaskDef def = load_task_file(two, diags);
   CHECK(def.extends == std::vector<std::string>{dir + "/one.xml", dir + "/base.xml"});
@@ -129,7 +120,7 @@ TEST_CASE("an extending task may add components and connections, not reuse an id
 </task>)");
   auto l = load_file(variant);
   CHECK_FALSE(l.task);
-  CHECK_THAT(l.errors(), Catch::Contains(variant + ":4: error: duplicate id 'sum' (first used at " + dir + "/base.xml:7)"));
+  CHECK_THAT(l.errors(), Catch::Contains(variant + ":4: error: duplicate id 'sum' (first used at " + dir + "/base.xml:8)"));
 }
 
 TEST_CASE("a <set> on the sequencer sets the machine's parameter and a state's timeout", "[variants]") {
@@ -164,4 +155,34 @@ TEST_CASE("a behavior file validates as a task of that one behavior, its inputs 
   REQUIRE(def.composites.size() == 1);
   REQUIRE(def.composites[0].def);
   CHECK(def.composites[0].def->name == "smoother");
+}
+
+TEST_CASE("a composite parameter may choose the type of inner components (type_of)", "[variants]") {
+  const auto dir = scratch_dir("variants_type_param");
+  make_base(dir);  // behaviors/stage.xml: <param name="stage_type" type_of="stage"/>
+  write_file(dir + "/behaviors/outer.xml", R"(<behavior name="outer">
+  <input name="in" to="inner.in"/>
+  <param name="kind" type_of="inner.stage_type" default="demo.limit"/>
+  <behavior id="inner" file="stage.xml"/>
+</behavior>)");
+  const auto variant = write_file(dir + "/variant.xml", R"(<task extends="base.xml">
+  <set param="c.stage_type" value="demo.limit"/>
+  <behavior id="e" file="behaviors/outer.xml"/>
+  <behavior id="f" file="behaviors/stage.xml"><param name="stage_type" value="demo.limit"/></behavior>
+  <connect from="d.out" to="e.in"/>
+  <connect from="d.out" to="f.in"/>
+</task>)");
+  {
+    auto l = load_file(variant);
+    INFO(l.errors());
+    REQUIRE(l.task);
+    CHECK(type_of(l, "c/stage") == "demo.limit");  // a <set param>
+    CHECK(type_of(l, "d/stage") == "demo.gain");   // no value: the declared type
+    CHECK(type_of(l, "e/inner/stage") == "demo.limit");  // an outer default through an inner type parameter
+    CHECK(type_of(l, "f/stage") == "demo.limit");  // the includer's value
+  }
+  auto l = load_file(variant, {{"e.kind", "demo.gain"}});
+  INFO(l.errors());
+  REQUIRE(l.task);
+  CHECK(type_of(l, "e/inner/stage") == "demo.gain");  // --set wins
 }

@@ -36,6 +36,19 @@ struct Scope {
   }
 };
 
+// A composite's type parameter given a value: the nodes it names take that type. False when
+// `name` is not a type parameter of `fc`.
+bool choose_type(FlatGraph& g, const FlatComposite& fc, const std::string& name, const std::string& type,
+                 const SourceLocation& where) {
+  const auto it = fc.type_targets.find(name);
+  if (it == fc.type_targets.end()) return false;
+  for (const std::size_t node : it->second) {
+    g.nodes[node].type = type;
+    g.nodes[node].type_where = where;
+  }
+  return true;
+}
+
 class Flattener {
  public:
   Flattener(FlatGraph& g, Diagnostics& d) : g_(g), diags_(d) {}
@@ -59,7 +72,7 @@ class Flattener {
       child.ref = &ref;
       child.scope = expand(*ref.def, ref.def->file, prefix + ref.id + "/", depth + 1, ref.def.get());
       child.flat_index = g_.composites.size();
-      g_.composites.push_back({prefix + ref.id, ref.def.get(), {}, &ref, child.scope->input_targets});
+      g_.composites.push_back({prefix + ref.id, ref.def.get(), {}, &ref, child.scope->input_targets, {}});
       pending_.push_back({depth + 1, child.flat_index, &ref});
       scope->composites.emplace(ref.id, std::move(child));
     }
@@ -95,6 +108,10 @@ class Flattener {
       resolve_parameters(*child.scope);
       auto& fc = g_.composites[child.flat_index];
       for (const auto& p : fc.def->params) {
+        if (!p.type_of.empty()) {
+          resolve_type_parameter(*child.scope, fc, p);
+          continue;
+        }
         auto& targets = fc.param_targets[p.name];
         for (const auto& t : p.targets) {
           if (auto it = child.scope->nodes.find(t.component); it != child.scope->nodes.end()) {
@@ -125,7 +142,7 @@ class Flattener {
       for (const auto& ep : fc.def->params)
         if (ep.default_value) assign(fc, ep.name, *ep.default_value, ep.where);
       for (const auto& a : p.ref->params) {
-        if (!fc.param_targets.count(a.name)) {
+        if (!fc.param_targets.count(a.name) && !fc.type_targets.count(a.name)) {
           diags_.error(a.where, "composite '" + p.ref->id + "' (" + p.ref->file + ") has no parameter '" + a.name + "'",
                        hint(a.name, names_of(fc.def->params), "parameters"));
           continue;
@@ -155,7 +172,36 @@ class Flattener {
   }
 
   void assign(const FlatComposite& fc, const std::string& name, const std::string& value, const SourceLocation& where) {
+    if (choose_type(g_, fc, name, value, where)) return;
     for (const auto& [node, param] : fc.param_targets.at(name)) g_.nodes[node].params.push_back({param, value, where});
+  }
+
+  // <param name=".." type_of="id inner.name"/>: the nodes whose type the parameter chooses.
+  void resolve_type_parameter(const Scope& scope, FlatComposite& fc, const ExportedParam& p) {
+    auto& targets = fc.type_targets[p.name];
+    for (const auto& id : p.type_of) {
+      const auto dot = id.find('.');
+      const std::string local = id.substr(0, dot);
+      if (auto it = scope.nodes.find(local); it != scope.nodes.end() && dot == std::string::npos) {
+        targets.push_back(it->second);
+      } else if (auto ct = scope.composites.find(local); ct != scope.composites.end() && dot != std::string::npos) {
+        const auto& inner = g_.composites[ct->second.flat_index];
+        const std::string name = id.substr(dot + 1);
+        if (auto ip = inner.type_targets.find(name); ip != inner.type_targets.end()) targets.insert(targets.end(), ip->second.begin(), ip->second.end());
+        else diags_.error(p.where, "composite '" + local + "' (" + ct->second.ref->file + ") has no type parameter '" + name + "'",
+                          hint(name, type_parameter_names(*inner.def), "type parameters"));
+      } else if (!scope.unreadable.count(local)) {
+        diags_.error(p.where, "parameter '" + p.name + "' chooses the type of unknown component '" + id + "'",
+                     dot == std::string::npos && scope.composites.count(local) ? "'" + local + "' is a composite: name its type parameter, " + local + ".<name>"
+                                                                              : component_hint(scope, local));
+      }
+    }
+  }
+  static std::vector<std::string> type_parameter_names(const CompositeDef& def) {
+    std::vector<std::string> out;
+    for (const auto& p : def.params)
+      if (!p.type_of.empty()) out.push_back(p.name);
+    return out;
   }
 
   // `referrer` starts the message when ep.component is unknown ("connection names").
@@ -344,6 +390,7 @@ void apply_parameter(FlatGraph& g, const std::string& path, const std::string& p
   }
   auto fc = std::find_if(g.composites.begin(), g.composites.end(), [&](const FlatComposite& c) { return c.path == path; });
   if (fc != g.composites.end()) {
+    if (choose_type(g, *fc, param, value, where)) return;
     auto it = fc->param_targets.find(param);
     if (it == fc->param_targets.end()) {
       std::vector<std::string> names;

@@ -142,6 +142,7 @@ std::string describe_composite_text(const CompositeDef& def) {
   for (const auto& p : def.params) {
     std::vector<std::string> t;
     for (const auto& e : p.targets) t.push_back(e.str());
+    for (const auto& id : p.type_of) t.push_back("type of " + id);
     os << "  " << p.name << (p.default_value ? " = " + *p.default_value : "") << " -> " << join(t) << "\n      " << p.doc << "\n";
   }
   os << "components:\n";
@@ -291,7 +292,8 @@ std::string task_schema_xsd(const PluginHost& host) {
       </xs:complexType></xs:element>
       <xs:element name="param"><xs:complexType>
         <xs:attribute name="name" type="Id" use="required"/>
-        <xs:attribute name="to" type="Endpoints" use="required"/>
+        <xs:attribute name="to" type="Endpoints"/>
+        <xs:attribute name="type_of" type="xs:string"/>
         <xs:attribute name="default" type="xs:string"/>
         <xs:attribute name="doc" type="xs:string"/>
       </xs:complexType></xs:element>

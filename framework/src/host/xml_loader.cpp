@@ -726,11 +726,20 @@ class Reader {
         if (!name || !from || !claim_export(e, "output", *name)) continue;
         if (auto ep = endpoint(*from, where, "from")) def.outputs.push_back({*name, *ep, doc, where});
       } else if (n == "param") {
-        check_attributes(e, file, {"name", "to", "default", "doc"});
+        check_attributes(e, file, {"name", "to", "type_of", "default", "doc"});
         auto name = required(e, file, "name");
-        auto to = required(e, file, "to");
+        const char* type_of = e->Attribute("type_of");
+        if (type_of && e->Attribute("to")) {
+          diags_.error(where, "<param> has both 'to' and 'type_of'",
+                       "'to' names the parameters it sets, 'type_of' the components whose type it chooses: give one");
+          continue;
+        }
+        auto to = type_of ? std::optional<std::string>("") : required(e, file, "to");
         if (!name || !to || !claim_export(e, "parameter", *name)) continue;
-        ExportedParam p{*name, endpoints(*to, where, "to"), std::nullopt, doc, where};
+        ExportedParam p{*name, type_of ? std::vector<Endpoint>{} : endpoints(*to, where, "to"), {}, std::nullopt, doc, where};
+        std::istringstream chosen(type_of ? type_of : "");
+        for (std::string id; chosen >> id;) p.type_of.push_back(id);
+        if (type_of && p.type_of.empty()) diags_.error(where, "'type_of' names no component");
         if (const char* d = e->Attribute("default")) p.default_value = d;
         def.params.push_back(std::move(p));
       } else {

@@ -38,6 +38,8 @@ struct FlatComposite {
   const CompositeRef* ref = nullptr;  // the element that includes it (file as written, line)
   // exported input -> the node inputs it feeds
   std::map<std::string, std::vector<std::pair<std::size_t, std::string>>> input_targets;
+  // exported type parameter (type_of) -> the nodes whose type it chooses
+  std::map<std::string, std::vector<std::size_t>> type_targets;
 };
 
 struct FlatGraph {

@@ -66,6 +66,9 @@ struct ExportedOutput {
 struct ExportedParam {
   std::string name;
   std::vector<Endpoint> targets;  // inner component.parameter pairs set by this parameter
+  // type_of="binarize": the inner components whose type this parameter chooses (its value is a
+  // component type), or "inner.name" for an inner composite's own type parameter. Empty: `targets`.
+  std::vector<std::string> type_of;
   std::optional<std::string> default_value;
   std::string doc;
   SourceLocation where;
