@@ -4,8 +4,9 @@
      and lifts it by 10 cm.
      pre-position -> grasp approach -> final close -> lift and verify -> succeeded, with the
      recoveries of sequencing.grasp_mission (re-acquire, re-position, reopen-retreat-retry, safe
-     stop). The behaviors are behaviors/grasp_mission.xml; this file adds the simulated robot,
-     binds the sequencer's states and events, and logs.
+     stop). The robot, the perception and the video are grasp_rig.xml's; this file adds the
+     gripper, the behaviors of behaviors/grasp_mission.xml, the sequencer's states and events,
+     and the time series.
      Run it with the option out (agarre run tasks/grasp_mission.xml, option out=out/mission), then
      agarre report out/mission: see docs/mission.md. (XML comments cannot hold two hyphens.)
      Leaves ${out}/series.csv (tcp, errors, velocity screw, object pose, grasp point targets,
@@ -18,42 +19,11 @@
      with <set> lines, docs/task-xml.md): grasp_mission_floating.xml (the floating gripper),
      grasp_mission_moments.xml, grasp_mission_homography_6dof.xml, grasp_mission_otsu.xml,
      grasp_mission_baseline_floating.xml. A change here reaches all of them. -->
-<task name="grasp_mission" doc="Grasps the scene's object with the simulated arm from rendered stereo images and lifts it.">
-  <clock mode="lockstep" period="0.04" source="sim"/>
+<task extends="grasp_rig.xml" name="grasp_mission" doc="Grasps the scene's object with the simulated arm from rendered stereo images and lifts it.">
   <run cycles="3000"/>
-
-  <component id="sim" type="sim.world">
-    <param name="scene" value="sim/scenes/default.xml"/>
-  </component>
-  <component id="head" type="sim.stereo_head"/>
-  <component id="arm" type="sim.arm"/>
   <component id="gripper" type="sim.gripper"/>
   <component id="contacts" type="sim.finger_contacts"/>
-  <component id="truth" type="sim.ground_truth"/>
 
-  <behavior id="left_perception" file="../behaviors/primary_perception.xml">
-    <param name="criterion" value="closest"/>
-    <param name="default_reference_px" value="369.5 322.8"/>
-    <param name="polarity" value="light_objects"/>
-    <param name="exclude_touching_border" value="true"/>
-    <param name="min_object_area" value="400"/>
-  </behavior>
-  <behavior id="right_perception" file="../behaviors/primary_perception.xml">
-    <param name="criterion" value="closest"/>
-    <param name="default_reference_px" value="269.5 322.8"/>
-    <param name="polarity" value="light_objects"/>
-    <param name="exclude_touching_border" value="true"/>
-    <param name="min_object_area" value="400"/>
-  </behavior>
-  <connect from="head.left" to="left_perception.image"/>
-  <connect from="head.right" to="right_perception.image"/>
-  <!-- Each image keeps to the object it selected: closest to its own last centroid, not the
-       largest, which a distractor may be. At first, closest to where the table under the gripper
-       appears (default_reference_px: the point 0.3 m below the end effector, 0.4 m in front of
-       the cameras, projected through sim_stereo_head.xml: u0 +/- f 0.03/0.4, v0 + f 0.05/0.4),
-       not the image centre: the cameras sit beside the approach axis. -->
-  <connect from="left_perception.centroid" to="left_perception.reference" delay="1"/>
-  <connect from="right_perception.centroid" to="right_perception.reference" delay="1"/>
   <behavior id="mission" file="../behaviors/grasp_mission.xml">
     <param name="translation" value="bspline"/>
   </behavior>
@@ -119,22 +89,8 @@
   <connect from="mission.law_status" to="series.t0"/>
   <connect from="mission.close_status" to="series.t1"/>
   <connect from="mission.grasp_evaluation" to="series.t2"/>
-
-  <component id="left_view" type="grasp.annotate"/>
-  <component id="right_view" type="grasp.annotate"/>
-  <connect from="head.left" to="left_view.image"/>
   <connect from="mission.left_grasp" to="left_view.grasp"/>
   <connect from="mission.tracking_status" to="left_view.status"/>
-  <connect from="head.right" to="right_view.image"/>
   <connect from="mission.right_grasp" to="right_view.grasp"/>
   <connect from="mission.law_status" to="right_view.status"/>
-  <component id="stereo_view" type="vision.side_by_side"/>
-  <connect from="left_view.image" to="stereo_view.left"/>
-  <connect from="right_view.image" to="stereo_view.right"/>
-  <component id="video" type="vision.frame_writer">
-    <param name="video" value="${out}/mission.avi"/>
-    <param name="fps" value="25"/>
-    <param name="window" value="off"/>
-  </component>
-  <connect from="stereo_view.image" to="video.image"/>
 </task>

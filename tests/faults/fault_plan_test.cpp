@@ -37,6 +37,7 @@ TEST_CASE("a case's task splices the fault into its point and runs from anywhere
   CHECK_THAT(t.xml, Catch::Contains(R"(<param name="cycles" value="3"/>)"));
   CHECK_THAT(t.xml, Catch::Contains(R"(<state name="grasp_approach" behaviors="mission/approach left_perception right_perception" timeout_s="15"/>)"));
   CHECK_THAT(t.xml, Catch::Contains("file=\"" + (fs::path(agarre::test::source_dir()) / "behaviors/grasp_mission.xml").lexically_normal().string()));
+  CHECK_THAT(t.xml, Catch::Contains("extends=\"" + (fs::path(agarre::test::source_dir()) / "tasks/grasp_rig.xml").lexically_normal().string()));
   // It loads: every name in it resolves, the splice included (parameter paths such as the
   // scene's are the repository's, as for the campaign, which runs from there).
   const std::string copy = agarre::test::write_file(agarre::test::scratch_dir("fault_plan") + "/task.xml", t.xml);

@@ -99,6 +99,9 @@ TaskText fault_task(const fs::path& task_file, const FaultCase& c) {
   tinyxml2::XMLElement* task = doc.FirstChildElement("task");
   if (!task) return {"", task_file.string() + ": no <task> element"};
   absolute_files(task->FirstChildElement(), fs::absolute(task_file).parent_path());
+  // The task it extends, like its files, from wherever the copy is written.
+  if (const char* base = task->Attribute("extends"); base && fs::path(base).is_relative())
+    task->SetAttribute("extends", (fs::absolute(task_file).parent_path() / base).lexically_normal().string().c_str());
   if (tinyxml2::XMLElement* seq = task->FirstChildElement("sequencer"))
     for (tinyxml2::XMLElement* st = seq->FirstChildElement("state"); st; st = st->NextSiblingElement("state"))
       if (st->DoubleAttribute("timeout_s", 0.0) > kStateTimeoutS) st->SetAttribute("timeout_s", kStateTimeoutS);
