@@ -36,6 +36,19 @@ struct Scope {
   }
 };
 
+// A composite's type parameter given a value: the nodes it names take that type. False when
+// `name` is not a type parameter of `fc`.
+bool choose_type(FlatGraph& g, const FlatComposite& fc, const std::string& name, const std::string& type,
+                 const SourceLocation& where) {
+  const auto it = fc.type_targets.find(name);
+  if (it == fc.type_targets.end()) return false;
+  for (const std::size_t node : it->second) {
+    g.nodes[node].type = type;
+    g.nodes[node].type_where = where;
+  }
+  return true;
+}
+
 class Flattener {
  public:
   Flattener(FlatGraph& g, Diagnostics& d) : g_(g), diags_(d) {}
@@ -48,7 +61,7 @@ class Flattener {
     scope->file = file;
     for (const auto& c : graph.components) {
       scope->nodes[c.id] = g_.nodes.size();
-      g_.nodes.push_back({prefix + c.id, c.type, c.params, c.where});
+      g_.nodes.push_back({prefix + c.id, c.type, c.params, c.where, c.type_where.file.empty() ? c.where : c.type_where});
     }
     for (const auto& ref : graph.composites) {
       if (!ref.def) {  // the loader reported why; connections to it are not errors again
@@ -59,7 +72,7 @@ class Flattener {
       child.ref = &ref;
       child.scope = expand(*ref.def, ref.def->file, prefix + ref.id + "/", depth + 1, ref.def.get());
       child.flat_index = g_.composites.size();
-      g_.composites.push_back({prefix + ref.id, ref.def.get(), {}, &ref, child.scope->input_targets});
+      g_.composites.push_back({prefix + ref.id, ref.def.get(), {}, &ref, child.scope->input_targets, {}});
       pending_.push_back({depth + 1, child.flat_index, &ref});
       scope->composites.emplace(ref.id, std::move(child));
     }
@@ -95,6 +108,10 @@ class Flattener {
       resolve_parameters(*child.scope);
       auto& fc = g_.composites[child.flat_index];
       for (const auto& p : fc.def->params) {
+        if (!p.type_of.empty()) {
+          resolve_type_parameter(*child.scope, fc, p);
+          continue;
+        }
         auto& targets = fc.param_targets[p.name];
         for (const auto& t : p.targets) {
           if (auto it = child.scope->nodes.find(t.component); it != child.scope->nodes.end()) {
@@ -125,7 +142,7 @@ class Flattener {
       for (const auto& ep : fc.def->params)
         if (ep.default_value) assign(fc, ep.name, *ep.default_value, ep.where);
       for (const auto& a : p.ref->params) {
-        if (!fc.param_targets.count(a.name)) {
+        if (!fc.param_targets.count(a.name) && !fc.type_targets.count(a.name)) {
           diags_.error(a.where, "composite '" + p.ref->id + "' (" + p.ref->file + ") has no parameter '" + a.name + "'",
                        hint(a.name, names_of(fc.def->params), "parameters"));
           continue;
@@ -155,7 +172,36 @@ class Flattener {
   }
 
   void assign(const FlatComposite& fc, const std::string& name, const std::string& value, const SourceLocation& where) {
+    if (choose_type(g_, fc, name, value, where)) return;
     for (const auto& [node, param] : fc.param_targets.at(name)) g_.nodes[node].params.push_back({param, value, where});
+  }
+
+  // <param name=".." type_of="id inner.name"/>: the nodes whose type the parameter chooses.
+  void resolve_type_parameter(const Scope& scope, FlatComposite& fc, const ExportedParam& p) {
+    auto& targets = fc.type_targets[p.name];
+    for (const auto& id : p.type_of) {
+      const auto dot = id.find('.');
+      const std::string local = id.substr(0, dot);
+      if (auto it = scope.nodes.find(local); it != scope.nodes.end() && dot == std::string::npos) {
+        targets.push_back(it->second);
+      } else if (auto ct = scope.composites.find(local); ct != scope.composites.end() && dot != std::string::npos) {
+        const auto& inner = g_.composites[ct->second.flat_index];
+        const std::string name = id.substr(dot + 1);
+        if (auto ip = inner.type_targets.find(name); ip != inner.type_targets.end()) targets.insert(targets.end(), ip->second.begin(), ip->second.end());
+        else diags_.error(p.where, "composite '" + local + "' (" + ct->second.ref->file + ") has no type parameter '" + name + "'",
+                          hint(name, type_parameter_names(*inner.def), "type parameters"));
+      } else if (!scope.unreadable.count(local)) {
+        diags_.error(p.where, "parameter '" + p.name + "' chooses the type of unknown component '" + id + "'",
+                     dot == std::string::npos && scope.composites.count(local) ? "'" + local + "' is a composite: name its type parameter, " + local + ".<name>"
+                                                                              : component_hint(scope, local));
+      }
+    }
+  }
+  static std::vector<std::string> type_parameter_names(const CompositeDef& def) {
+    std::vector<std::string> out;
+    for (const auto& p : def.params)
+      if (!p.type_of.empty()) out.push_back(p.name);
+    return out;
   }
 
   // `referrer` starts the message when ep.component is unknown ("connection names").
@@ -318,6 +364,7 @@ FlatGraph flatten(const TaskDef& task, Diagnostics& diags) {
   f.resolve_parameters(*root);
   f.apply_composite_parameters();
   apply_splices(g, task, diags);
+  apply_parameter_sets(g, task.param_sets, diags);
   return g;
 }
 
@@ -331,35 +378,48 @@ std::variant<ParamOverride, std::string> parse_override(std::string_view text) {
   return ParamOverride{target, std::string(text.substr(eq + 1))};
 }
 
+namespace {
+
+// One "path.param=value", from --set or a <set param> line: on the node of that path, or on the
+// nodes an exported parameter of the composite of that path sets.
+void apply_parameter(FlatGraph& g, const std::string& path, const std::string& param, const std::string& value,
+                     const SourceLocation& where, Diagnostics& diags) {
+  if (const auto n = g.find_node(path); n < g.nodes.size()) {
+    g.nodes[n].params.push_back({param, value, where});
+    return;
+  }
+  auto fc = std::find_if(g.composites.begin(), g.composites.end(), [&](const FlatComposite& c) { return c.path == path; });
+  if (fc != g.composites.end()) {
+    if (choose_type(g, *fc, param, value, where)) return;
+    auto it = fc->param_targets.find(param);
+    if (it == fc->param_targets.end()) {
+      std::vector<std::string> names;
+      for (const auto& p : fc->def->params) names.push_back(p.name);
+      auto hint = did_you_mean(param, names);
+      if (hint.empty()) hint = names.empty() ? "it has no parameters" : "parameters: " + join(names);
+      diags.error(where, "composite '" + path + "' has no parameter '" + param + "'", hint);
+      return;
+    }
+    for (const auto& [node, p] : it->second) g.nodes[node].params.push_back({p, value, where});
+    return;
+  }
+  std::vector<std::string> paths;
+  for (const auto& n : g.nodes) paths.push_back(n.path);
+  for (const auto& c : g.composites) paths.push_back(c.path);
+  diags.error(where, "no component or composite named '" + path + "'", did_you_mean(path, paths));
+}
+
+}  // namespace
+
 void apply_overrides(FlatGraph& g, const std::vector<ParamOverride>& overrides, Diagnostics& diags) {
   for (const auto& o : overrides) {
-    const SourceLocation where{"--set " + o.target + "=" + o.value, 0};
     const auto dot = o.target.rfind('.');
-    const std::string path = o.target.substr(0, dot);
-    const std::string param = o.target.substr(dot + 1);
-    if (const auto n = g.find_node(path); n < g.nodes.size()) {
-      g.nodes[n].params.push_back({param, o.value, where});
-      continue;
-    }
-    auto fc = std::find_if(g.composites.begin(), g.composites.end(), [&](const FlatComposite& c) { return c.path == path; });
-    if (fc != g.composites.end()) {
-      auto it = fc->param_targets.find(param);
-      if (it == fc->param_targets.end()) {
-        std::vector<std::string> names;
-        for (const auto& p : fc->def->params) names.push_back(p.name);
-        auto hint = did_you_mean(param, names);
-        if (hint.empty()) hint = names.empty() ? "it has no parameters" : "parameters: " + join(names);
-        diags.error(where, "composite '" + path + "' has no parameter '" + param + "'", hint);
-        continue;
-      }
-      for (const auto& [node, p] : it->second) g.nodes[node].params.push_back({p, o.value, where});
-      continue;
-    }
-    std::vector<std::string> paths;
-    for (const auto& n : g.nodes) paths.push_back(n.path);
-    for (const auto& c : g.composites) paths.push_back(c.path);
-    diags.error(where, "no component or composite named '" + path + "'", did_you_mean(path, paths));
+    apply_parameter(g, o.target.substr(0, dot), o.target.substr(dot + 1), o.value, {"--set " + o.target + "=" + o.value, 0}, diags);
   }
+}
+
+void apply_parameter_sets(FlatGraph& g, const std::vector<ParamSetDecl>& sets, Diagnostics& diags) {
+  for (const auto& s : sets) apply_parameter(g, s.path, s.param, s.value, s.where, diags);
 }
 
 }  // namespace agarre

@@ -129,6 +129,7 @@ std::string describe_composite_text(const CompositeDef& def) {
   for (const auto& p : def.params) {
     std::vector<std::string> t;
     for (const auto& e : p.targets) t.push_back(e.str());
+    for (const auto& id : p.type_of) t.push_back("type of " + id);
     os << "  " << p.name << (p.default_value ? " = " + *p.default_value : "") << " -> " << join(t) << "\n      " << p.doc << "\n";
   }
   os << "components:\n";
@@ -248,10 +249,20 @@ std::string task_schema_xsd(const PluginHost& host) {
           </xs:restriction></xs:simpleType></xs:attribute>
         </xs:complexType></xs:element>
         <xs:element name="sequencer" type="Sequencer"/>
+        <xs:element name="set"><xs:complexType>
+          <xs:attribute name="param" type="xs:string"/>
+          <xs:attribute name="value" type="xs:string"/>
+          <xs:attribute name="component" type="xs:string"/>
+          <xs:attribute name="type" type="ComponentType"/>
+          <xs:attribute name="behavior" type="xs:string"/>
+          <xs:attribute name="composite" type="xs:string"/>
+          <xs:attribute name="file" type="xs:string"/>
+        </xs:complexType></xs:element>
         <xs:group ref="GraphElements"/>
       </xs:choice>
       <xs:attribute name="name" type="xs:string"/>
       <xs:attribute name="doc" type="xs:string"/>
+      <xs:attribute name="extends" type="xs:string"/>
     </xs:complexType>
   </xs:element>
   <xs:complexType name="CompositeBody">
@@ -268,7 +279,8 @@ std::string task_schema_xsd(const PluginHost& host) {
       </xs:complexType></xs:element>
       <xs:element name="param"><xs:complexType>
         <xs:attribute name="name" type="Id" use="required"/>
-        <xs:attribute name="to" type="Endpoints" use="required"/>
+        <xs:attribute name="to" type="Endpoints"/>
+        <xs:attribute name="type_of" type="xs:string"/>
         <xs:attribute name="default" type="xs:string"/>
         <xs:attribute name="doc" type="xs:string"/>
       </xs:complexType></xs:element>

@@ -29,6 +29,7 @@ struct ComponentDecl {
   std::string type;
   std::vector<ParamAssignment> params;
   SourceLocation where;
+  SourceLocation type_where;  // where the type was chosen: `where`, or a <set component type>
 };
 
 struct CompositeDef;
@@ -65,6 +66,9 @@ struct ExportedOutput {
 struct ExportedParam {
   std::string name;
   std::vector<Endpoint> targets;  // inner component.parameter pairs set by this parameter
+  // type_of="binarize": the inner components whose type this parameter chooses (its value is a
+  // component type), or "inner.name" for an inner composite's own type parameter. Empty: `targets`.
+  std::vector<std::string> type_of;
   std::optional<std::string> default_value;
   std::string doc;
   SourceLocation where;
@@ -130,6 +134,15 @@ struct SpliceDecl {
   SourceLocation where;
 };
 
+// <set param="path.name" value="..."/> (docs/task-xml.md#extends-and-set): a parameter of a node or an
+// exported parameter of a composite, by path, applied after every value the files give.
+struct ParamSetDecl {
+  std::string path;  // "sim", "mission/approach/law"
+  std::string param;
+  std::string value;
+  SourceLocation where;
+};
+
 enum class ClockMode { wall, free, lockstep };
 enum class ErrorPolicy { continue_run, stop_run };
 
@@ -149,6 +162,13 @@ struct TaskDef : GraphDef {
   double step_deadline_s = 1.0;  // a step that takes longer fails (the executor's watchdog)
   std::optional<SequencerDecl> sequencer;  // at most one per task
   std::vector<SpliceDecl> splices;
+  // <task extends="..."> (docs/task-xml.md#extends-and-set): the tasks this one extends, nearest first,
+  // and the <set param> lines of all of them, the base's first.
+  std::vector<std::string> extends;
+  std::vector<ParamSetDecl> param_sets;
+  // A behavior file checked alone (agarre validate behaviors/x.xml): the task is that one
+  // behavior, and the inputs it exports may stay unconnected.
+  bool open_inputs = false;
 };
 
 }  // namespace agarre
