@@ -14,6 +14,7 @@ add_library(agarre_framework SHARED
   src/host/task.cpp
   src/host/executor.cpp
   src/host/starvation.cpp
+  src/host/realtime.cpp
   src/host/hot_swap.cpp
   src/host/control_channel.cpp
   src/host/recording.cpp

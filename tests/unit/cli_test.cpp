@@ -1,4 +1,6 @@
 // The `agarre` command line: subcommands, messages and exit codes (docs/cli.md).
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -18,8 +20,9 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-Result agarre_cli(const std::string& args) {
-  const std::string cmd = std::string("AGARRE_PLUGIN_PATH= '") + AGARRE_CLI_PATH + "' " + args + " 2>&1";
+// `prefix` goes before the command (e.g. a setpriv that runs it as another user).
+Result agarre_cli(const std::string& args, const std::string& prefix = "") {
+  const std::string cmd = std::string("AGARRE_PLUGIN_PATH= ") + prefix + " '" + AGARRE_CLI_PATH + "' " + args + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   REQUIRE(p);
@@ -109,6 +112,38 @@ TEST_CASE("bad option values are told in words: what was expected and what was g
   const auto index = agarre_cli("run -q " + demo + " --cycles 2 --show damping.out[1]");
   CHECK(index.code == 2);
   CHECK_THAT(index.output, Catch::Contains("--show 'damping.out[1]': an index needs a list output, and 'damping.out' is a double"));
+}
+
+TEST_CASE("<executor realtime_priority>: the loop under SCHED_FIFO when allowed, else a warning and the normal scheduler", "[cli]") {
+  // In /tmp, readable by every user: the second half runs as another one.
+  const std::string task = "/tmp/agarre_realtime_" + std::to_string(::getpid()) + ".xml";
+  std::ofstream(task) << R"(<task name="rt"><clock mode="wall" period="0.02"/><run cycles="5"/>
+    <executor realtime_priority="30" threads="2"/>
+    <component id="a" type="demo.ramp"/><component id="b" type="demo.ramp"/></task>)";
+  std::filesystem::permissions(task, std::filesystem::perms::owner_all | std::filesystem::perms::group_read |
+                                         std::filesystem::perms::others_read);
+  const auto r = agarre_cli("run " + task);
+  INFO(r.output);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Catch::Contains("stopped after 5 cycles"));
+  // Another user can run the build's agarre only if every folder above it lets others in.
+  bool others_can_run = true;
+  for (std::filesystem::path p = AGARRE_CLI_PATH; p.has_relative_path(); p = p.parent_path())
+    if ((std::filesystem::status(p).permissions() & std::filesystem::perms::others_exec) == std::filesystem::perms::none)
+      others_can_run = false;
+  if (::geteuid() == 0) {
+    CHECK_THAT(r.output, Catch::Contains("running under SCHED_FIFO, priority 30"));
+  } else {
+    CHECK_THAT(r.output, Catch::Contains("SCHED_FIFO") || Catch::Contains("not applied"));
+  }
+  if (::geteuid() == 0 && others_can_run) {
+    const auto nobody = agarre_cli("run " + task, "setpriv --reuid=65534 --regid=65534 --clear-groups");
+    INFO(nobody.output);
+    CHECK(nobody.code == 0);
+    CHECK_THAT(nobody.output, Catch::Contains("<executor realtime_priority=\"30\"> not applied (Operation not permitted: needs root"));
+    CHECK_THAT(nobody.output, Catch::Contains("stopped after 5 cycles"));
+  }
+  std::filesystem::remove(task);
 }
 
 TEST_CASE("usage errors exit 2, unknown types for describe exit 4", "[cli]") {

@@ -12,20 +12,29 @@
 #include <thread>
 #include <vector>
 
+#include "realtime.hpp"
+
 namespace agarre {
 
 class DagRunner {
  public:
   // successors[i]: the nodes that read node i's outputs without delay (each listed once).
   // `order` is a topological order; among ready nodes, those earlier in it start first.
-  DagRunner(std::vector<std::vector<std::size_t>> successors, const std::vector<std::size_t>& order, unsigned workers)
+  // realtime_priority > 0: the workers run under SCHED_FIFO at it (the executor says whether
+  // the system allowed it, for its own thread).
+  DagRunner(std::vector<std::vector<std::size_t>> successors, const std::vector<std::size_t>& order, unsigned workers,
+            int realtime_priority = 0)
       : successors_(std::move(successors)), predecessors_(successors_.size(), 0), rank_(successors_.size(), 0) {
     for (const auto& next : successors_)
       for (std::size_t s : next) ++predecessors_[s];
     for (std::size_t k = 0; k < order.size(); ++k) rank_[order[k]] = k;
     remaining_.resize(successors_.size());
     ready_.reserve(successors_.size());
-    for (unsigned i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+    for (unsigned i = 0; i < workers; ++i)
+      threads_.emplace_back([this, realtime_priority] {
+        if (realtime_priority > 0) (void)use_realtime_priority(realtime_priority);
+        work();
+      });
   }
   DagRunner(const DagRunner&) = delete;
   DagRunner& operator=(const DagRunner&) = delete;

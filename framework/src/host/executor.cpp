@@ -1,4 +1,5 @@
 #include "agarre/host/executor.hpp"
+#include "realtime.hpp"
 #include "starvation.hpp"
 
 #include <algorithm>
@@ -60,7 +61,8 @@ Executor::Executor(Task& task) : task_(task) {
   const unsigned threads = task_.settings().threads;
   std::size_t widest = 0;
   for (const auto& l : task_.levels()) widest = std::max(widest, l.size());
-  if (threads > 1 && widest > 1) runner_ = std::make_unique<DagRunner>(undelayed_successors(task_), task_.order(), threads - 1);
+  if (threads > 1 && widest > 1)
+    runner_ = std::make_unique<DagRunner>(undelayed_successors(task_), task_.order(), threads - 1, task_.settings().realtime_priority);
 }
 
 Executor::~Executor() {
@@ -292,6 +294,18 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
   compute.reserve(kTimingWindow);
   double max_compute = 0.0;
   const ClockSource* sim = s.clock == ClockMode::lockstep ? task_.nodes()[s.clock_source].component->clock_source() : nullptr;
+  // Real-time scheduling for the loop's thread (the workers set their own), the normal one after.
+  bool realtime = false;
+  if (s.realtime_priority > 0) {
+    const std::string why = use_realtime_priority(s.realtime_priority);
+    realtime = why.empty();
+    if (realtime)
+      log_message(LogLevel::info, "executor", "running under SCHED_FIFO, priority " + std::to_string(s.realtime_priority));
+    else
+      log_message(LogLevel::warn, "executor",
+                  "<executor realtime_priority=\"" + std::to_string(s.realtime_priority) + "\"> not applied (" + why +
+                      "): the run goes on under the normal scheduler");
+  }
   std::thread watchdog;
   if (s.step_deadline_s > 0) {
     watchdog_stop_ = false;
@@ -342,6 +356,7 @@ RunResult Executor::run(const std::function<void(const CycleReport&)>& on_cycle)
     watchdog.join();
   }
   stop();
+  if (realtime) use_normal_scheduling();
   result.cycles = cycle_;
   result.time_s = sim ? sim->now_s() : static_cast<double>(cycle_) * s.period_s;
   result.stop_reason = stop_reason_;

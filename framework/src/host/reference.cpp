@@ -244,6 +244,10 @@ std::string task_schema_xsd(const PluginHost& host) {
         </xs:complexType></xs:element>
         <xs:element name="executor"><xs:complexType>
           <xs:attribute name="threads" type="xs:positiveInteger"/>
+          <xs:attribute name="step_deadline" type="xs:double"/>
+          <xs:attribute name="realtime_priority"><xs:simpleType><xs:restriction base="xs:nonNegativeInteger">
+            <xs:maxInclusive value="99"/>
+          </xs:restriction></xs:simpleType></xs:attribute>
           <xs:attribute name="on_error"><xs:simpleType><xs:restriction base="xs:string">
             <xs:enumeration value="continue"/><xs:enumeration value="stop"/>
           </xs:restriction></xs:simpleType></xs:attribute>

@@ -162,7 +162,8 @@ std::unique_ptr<Task> Task::build(const TaskDef& def, PluginHost& host, const st
   apply_overrides(g, overrides, diags);
   check_parameter_mappings(g, host, diags);
   std::unique_ptr<Task> task(new Task());
-  task->settings_ = TaskSettings{def.name, def.clock, def.period_s, 0, def.cycles, def.duration_s, def.threads, def.on_error, def.step_deadline_s};
+  task->settings_ = TaskSettings{def.name, def.clock, def.period_s, 0, def.cycles, def.duration_s, def.threads, def.on_error, def.step_deadline_s,
+                                def.realtime_priority};
   task->nodes_.resize(g.nodes.size());
   bool all_made = true;
   for (std::size_t i = 0; i < g.nodes.size(); ++i) all_made &= instantiate(g.nodes[i], host, task->nodes_[i], diags);

@@ -390,7 +390,11 @@ class Reader {
           else diags_.error(at(file, e), "duration must be a positive number of seconds, got '" + std::string(d) + "'");
         }
       } else if (n == "executor") {
-        check_attributes(e, file, {"threads", "on_error", "step_deadline"});
+        check_attributes(e, file, {"threads", "on_error", "step_deadline", "realtime_priority"});
+        if (const char* p = e->Attribute("realtime_priority")) {
+          if (const auto v = whole_number(p); v && *v >= 0 && *v <= 99) task.realtime_priority = static_cast<int>(*v);
+          else diags_.error(at(file, e), "realtime_priority must be a whole number from 0 (the normal scheduler) to 99, got '" + std::string(p) + "'");
+        }
         if (const char* d = e->Attribute("step_deadline")) {
           if (const auto v = number(d); v && *v >= 0 && *v <= 3600) task.step_deadline_s = *v;
           else diags_.error(at(file, e), "step_deadline must be a number of seconds from 0 (none) to 3600, got '" + std::string(d) + "'");

@@ -33,6 +33,7 @@ struct TaskSettings {
   // Wall time a component's step may take: a longer one fails with "overran its deadline" and
   // its outputs are dropped; a step still running past it is logged while it runs. 0: none.
   double step_deadline_s = 1.0;
+  int realtime_priority = 0;  // SCHED_FIFO priority of the run's threads; 0: the normal scheduler
 };
 
 class Task {

@@ -160,6 +160,7 @@ struct TaskDef : GraphDef {
   unsigned threads = 1;
   ErrorPolicy on_error = ErrorPolicy::continue_run;
   double step_deadline_s = 1.0;  // a step that takes longer fails (the executor's watchdog)
+  int realtime_priority = 0;     // SCHED_FIFO priority of the run's threads (1-99); 0: the normal scheduler
   std::optional<SequencerDecl> sequencer;  // at most one per task
   std::vector<SpliceDecl> splices;
   // <task extends="..."> (docs/task-xml.md#extends-and-set): the tasks this one extends, nearest first,
