@@ -46,6 +46,7 @@ agarre_set_warnings(agarre_framework)
 add_executable(agarre
   cli/main.cpp
   cli/commands.cpp
+  cli/external_commands.cpp
 )
 target_compile_definitions(agarre PRIVATE BOOST_DLL_USE_STD_FS)
 target_link_libraries(agarre PRIVATE agarre::framework agarre::text CLI11::CLI11 spdlog::spdlog nlohmann_json::nlohmann_json)

@@ -12,32 +12,11 @@
 
 #include "agarre/config.hpp"
 #include "commands.hpp"
+#include "external_commands.hpp"
 #include "option_checks.hpp"
-
-namespace {
-
-// `agarre landmark ...` runs the control package's `agarre-landmark` tool from beside this
-// executable (git-style), so that the framework's command does not depend on the package;
-// `agarre report ...` runs the mission package's `agarre-mission-report` the same way.
-int forward_to_tool(const char* tool, const char* package, int argc, char** argv) {
-  const auto path = std::filesystem::path(boost::dll::program_location().parent_path().string()) / tool;
-  std::vector<char*> args{const_cast<char*>(path.c_str())};
-  for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
-  args.push_back(nullptr);
-  ::execv(path.c_str(), args.data());
-  std::fprintf(stderr, "agarre %s: cannot run '%s' (%s); it comes with the %s\n", argv[1], path.c_str(), std::strerror(errno),
-               package);
-  return agarre::cli::exit_usage;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   using namespace agarre::cli;
-  if (argc > 1 && std::string(argv[1]) == "landmark")
-    return forward_to_tool("agarre-landmark", "control package (-DAGARRE_WITH_CONTROL=ON)", argc, argv);
-  if (argc > 1 && std::string(argv[1]) == "report")
-    return forward_to_tool("agarre-mission-report", "mission package (the simulator, grasp, tracking and control packages)", argc, argv);
   CLI::App app{"agarre: behavior-based robot control tasks for visual grasp execution"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(AGARRE_VERSION_STRING));
@@ -91,14 +70,21 @@ int main(int argc, char** argv) {
   describe_cmd->add_flag("--markdown", markdown, "Print the Markdown reference of every component type");
   describe_cmd->add_option("-o,--output", out_file, "Write to this file instead of standard output");
 
-  // Listed for --help; handled by forward_to_tool() before parsing.
-  app.add_subcommand("landmark", "Learn the landmark segment from a stereo pair of a template (agarre-landmark)")
-      ->allow_extras();
-  app.add_subcommand("report", "Plots and an HTML page of a mission run folder (agarre-mission-report DIR)")->allow_extras();
 
   std::string schema_out;
   auto* schema_cmd = app.add_subcommand("schema", "Write an XSD of task files for editor completion");
   schema_cmd->add_option("-o,--output", schema_out, "Write to this file instead of standard output");
+
+  // Any other first word is a command of its own, agarre-NAME (external_commands.hpp); those
+  // beside this executable are listed in --help.
+  const std::filesystem::path self_dir = boost::dll::program_location().parent_path().string();
+  if (argc > 1 && argv[1][0] != '-') {
+    bool built_in = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) built_in |= sub->get_name() == argv[1];
+    if (!built_in) return run_external_command(self_dir, argc, argv);
+  }
+  for (const auto& [name, path] : external_commands(self_dir))
+    app.add_subcommand(name, "runs " + path.filename().string() + " (agarre " + name + " --help for its options)")->allow_extras();
 
   try {
     app.parse(argc, argv);

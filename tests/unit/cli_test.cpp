@@ -146,6 +146,24 @@ TEST_CASE("<executor realtime_priority>: the loop under SCHED_FIFO when allowed,
   std::filesystem::remove(task);
 }
 
+TEST_CASE("agarre NAME runs agarre-NAME from beside it or from PATH, and lists those beside it", "[cli]") {
+  const std::string dir = scratch_dir("cli_external");
+  std::ofstream(dir + "/agarre-hello") << "#!/bin/sh\necho \"hello from agarre-hello: $*\"\n";
+  std::filesystem::permissions(dir + "/agarre-hello", std::filesystem::perms::owner_all);
+  const auto from_path = agarre_cli("hello a 'b c'", "PATH=" + dir + ":$PATH");
+  CHECK(from_path.code == 0);
+  CHECK(from_path.output == "hello from agarre-hello: a b c\n");
+  const auto unknown = agarre_cli("no-such-command-xyz");
+  CHECK(unknown.code == 2);
+  CHECK_THAT(unknown.output, Catch::Contains("agarre: 'no-such-command-xyz' is not a command, and no 'agarre-no-such-command-xyz' is beside agarre"));
+  // The build's own agarre-report is beside agarre (when the mission package is built): listed,
+  // and run by `agarre report`.
+  if (std::filesystem::exists(std::filesystem::path(AGARRE_CLI_PATH).parent_path() / "agarre-report")) {
+    CHECK_THAT(agarre_cli("--help").output, Catch::Contains("runs agarre-report"));
+    CHECK_THAT(agarre_cli("report --help").output, Catch::Contains("agarre report (agarre-report): plots and an HTML page"));
+  }
+}
+
 TEST_CASE("usage errors exit 2, unknown types for describe exit 4", "[cli]") {
   CHECK(agarre_cli("").code == 2);
   CHECK(agarre_cli("frobnicate").code == 2);

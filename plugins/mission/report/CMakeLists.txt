@@ -10,5 +10,7 @@ agarre_add_algorithm_library(agarre_mission_report ALIAS mission_report
 
 add_executable(agarre-mission-report tool/agarre_mission_report.cpp)
 target_link_libraries(agarre-mission-report PRIVATE agarre::mission_report CLI11::CLI11)
+# Named agarre-report, so that `agarre report DIR` finds it (framework/cli/external_commands.hpp).
+set_target_properties(agarre-mission-report PROPERTIES OUTPUT_NAME agarre-report)
 agarre_set_warnings(agarre-mission-report)
 install(TARGETS agarre-mission-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
