@@ -1,8 +1,12 @@
 // Ports and slots: values read in place, absence, stamps, delays, type identity.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <iterator>
+
 #include "agarre/component.hpp"
 #include "agarre/types/image.hpp"
+#include "test_support.hpp"
 
 using namespace agarre;
 
@@ -129,4 +133,11 @@ TEST_CASE("a dynamic output uses the slot its consumer made", "[ports]") {
   REQUIRE(out.write_encoded(r, Stamp{1, 0.4}));
   CHECK(in.value() == 4.25);
   CHECK(in.stamp() == Stamp{1, 0.4});
+}
+
+TEST_CASE("the plugin tutorial's sample output names the image type as it is now", "[ports][docs]") {
+  std::ifstream in(agarre::test::source_dir() + "/docs/writing-a-plugin.md");
+  const std::string doc{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  REQUIRE_FALSE(doc.empty());
+  CHECK(doc.find("image : " + type_tag<Image>().str()) != std::string::npos);
 }
