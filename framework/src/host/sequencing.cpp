@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "agarre/host/task.hpp"
+#include "agarre/host/task_node.hpp"
 
 namespace agarre {
 

@@ -3,7 +3,7 @@
 #include <map>
 #include <set>
 
-#include "agarre/host/task.hpp"
+#include "agarre/host/task_node.hpp"
 
 namespace agarre {
 namespace {
