@@ -1,10 +1,6 @@
 // agarre: run, validate and inspect tasks and plugins.
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <filesystem>
 #include <string>
@@ -69,7 +65,6 @@ int main(int argc, char** argv) {
   describe_cmd->add_option("type", what, "Component type name, or a composite/behavior XML file");
   describe_cmd->add_flag("--markdown", markdown, "Print the Markdown reference of every component type");
   describe_cmd->add_option("-o,--output", out_file, "Write to this file instead of standard output");
-
 
   std::string schema_out;
   auto* schema_cmd = app.add_subcommand("schema", "Write an XSD of task files for editor completion");

@@ -67,6 +67,7 @@ inline std::string resolve_shown(const Task& task, const std::string& spec, Show
     } catch (const std::exception&) {
       return "--show '" + spec + "': the index is not a number";
     }
+    if (shown.index < 0) return "--show '" + spec + "': the index is negative";
     name = name.substr(0, open);
   }
   const auto dot = name.rfind('.');
@@ -82,7 +83,6 @@ inline std::string resolve_shown(const Task& task, const std::string& spec, Show
   if (shown.index >= 0 && t != type_tag<std::vector<double>>())
     return "--show '" + spec + "': an index needs a list output, and '" + path + "." + port + "' is a " + t.str() + " (drop the [" +
            std::to_string(shown.index) + "])";
-  if (shown.index < -1 || (name != spec && shown.index < 0)) return "--show '" + spec + "': the index is negative";
   shown.label = port + (shown.index >= 0 ? "[" + std::to_string(shown.index) + "]" : "");
   return {};
 }
